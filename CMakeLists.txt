@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.16)
+project(Content_aware_resizing_3 VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(Threads REQUIRED)
+
+# CHOLMOD (SuiteSparse) is optional: Eigen's SimplicialLDLT is the fallback.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+find_library(CHOLMOD_LIBRARY cholmod)
+
+# --- the compiled library: every heavy template (Mesh_3, the sparse solvers)
+# lives in one of these translation units, instantiated for double / Epick.
+add_library(content_aware_resizing_3
+  src/geometry.cpp
+  src/scene_generator.cpp
+  src/mean_value_coordinates_3.cpp
+  src/protective_mesh.cpp
+  src/embedding.cpp
+  src/importance_transfer.cpp
+  src/resizing_solver.cpp
+  src/quality.cpp
+  src/model_resizer.cpp
+  src/model_io.cpp
+  src/surface_mesh_instantiation.cpp)
+target_include_directories(content_aware_resizing_3 PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(content_aware_resizing_3 PUBLIC CGAL::CGAL Eigen3::Eigen TBB::tbb Threads::Threads)
+target_compile_definitions(content_aware_resizing_3 PUBLIC CGAL_EIGEN3_ENABLED)
+if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+  target_include_directories(content_aware_resizing_3 PRIVATE ${CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(content_aware_resizing_3 PRIVATE ${CHOLMOD_LIBRARY})
+  target_compile_definitions(content_aware_resizing_3 PRIVATE CAR3_HAS_CHOLMOD)
+  message(STATUS "Content_aware_resizing_3: CHOLMOD found, used for factorisation")
+else()
+  message(STATUS "Content_aware_resizing_3: CHOLMOD not found, using Eigen SimplicialLDLT")
+endif()
+
+add_executable(car_resize src/tools/car_resize.cpp src/tools/cli_options.cpp src/tools/report.cpp)
+target_link_libraries(car_resize PRIVATE content_aware_resizing_3)
+add_executable(car_scene src/tools/car_scene.cpp)
+target_link_libraries(car_scene PRIVATE content_aware_resizing_3)
+
+# Debian's CGAL sample models, for tests and benchmarks on real data.
+set(CAR3_CGAL_DATA_ARCHIVE "/usr/share/doc/libcgal-dev/data.tar.gz" CACHE FILEPATH
+    "CGAL sample data archive (Debian package libcgal-demo)")
+set(CAR3_REAL_DATA_DIR "${CMAKE_BINARY_DIR}/cgal_data")
+
+option(CAR3_BUILD_TESTS "Build the tests and examples" ON)
+if(CAR3_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+  add_subdirectory(examples/Content_aware_resizing_3)
+endif()
+add_subdirectory(bench)

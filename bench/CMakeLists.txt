@@ -1,0 +1,2 @@
+add_executable(bench_resolve bench_resolve.cpp)
+target_link_libraries(bench_resolve PRIVATE content_aware_resizing_3)

@@ -1,0 +1,69 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Re-solve time for a new target on a prepared resizer, and quality on the
+// barbell against naive scaling, printed as Markdown rows for bench/RESULTS.md.
+//   bench_resolve [TETS] [RUNS]
+#include <CGAL/Content_aware_resizing_3/model_resizer.h>
+#include <CGAL/Content_aware_resizing_3/quality.h>
+#include <CGAL/Content_aware_resizing_3/scene_generator.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+namespace CAR = CGAL::Content_aware_resizing_3;
+
+namespace {
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::size_t tets = argc > 1 ? std::stoul(argv[1]) : 50000;
+  const int runs = argc > 2 ? std::stoi(argv[2]) : 7;
+  const CAR::Scene scene = CAR::make_barbell();
+  std::vector<double> importance(scene.soup.points.size(), 0.0);
+  for (std::size_t v : scene.important_vertices()) importance[v] = 1;
+  const auto triangles = CAR::triangulate_polygons(scene.soup).triangles;
+  std::vector<bool> spheres(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t) spheres[t] = importance[triangles[t][0]] > 0.5;
+
+  CAR::Resizing_options options;
+  options.protective_mesh.target_tets = tets;
+  const auto t0 = std::chrono::steady_clock::now();
+  const CAR::Model_resizer resizer(scene.soup.points, triangles, importance, options);
+  const double build =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto& pm = resizer.protective_mesh();
+  std::printf("protective mesh: %zu tets, %zu vertices, min dihedral %.1f deg; build %.2f s "
+              "(tet mesh %.2f, factor %.3f, %s)\n\n",
+              pm.tets.size(), pm.points.size(), pm.min_dihedral_deg, build,
+              resizer.timings().tetmesh, resizer.timings().factor,
+              CAR::Resizing_solver::factorization_name());
+  std::printf("| scale | re-solve median ms | interpolate median ms | sphere anisotropy | naive | "
+              "naive / ours | min det J | retries |\n|---|---|---|---|---|---|---|---|\n");
+  for (const CAR::Vec3 s : {CAR::Vec3{1.5, 1, 1}, CAR::Vec3{1, 1.4, 1}, CAR::Vec3{2, 1.2, 1}}) {
+    std::vector<double> solve_ms, interpolate_ms;
+    CAR::Resizing_result r;
+    for (int k = 0; k < runs; ++k) {
+      r = resizer.resize(s);
+      solve_ms.push_back(1e3 * r.mesh.solve_seconds);
+      interpolate_ms.push_back(1e3 * r.interpolate_seconds);
+    }
+    const auto ours = CAR::summarize_anisotropy(
+        scene.soup.points, triangles, CAR::face_anisotropy(scene.soup.points, r.points, triangles),
+        spheres);
+    const auto naive = CAR::summarize_anisotropy(
+        scene.soup.points, triangles,
+        CAR::face_anisotropy(scene.soup.points, CAR::naive_scaling(scene.soup.points, s), triangles),
+        spheres);
+    std::printf("| %g %g %g | %.1f | %.2f | %.4f | %.4f | %.1f | %.3f | %d |\n", s[0], s[1], s[2],
+                median(solve_ms), median(interpolate_ms), ours.mean, naive.mean,
+                naive.mean / ours.mean, r.mesh.min_det_J, r.retries_used);
+  }
+  return 0;
+}

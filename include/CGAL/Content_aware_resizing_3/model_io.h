@@ -1,0 +1,34 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Reading and writing models as polygon soups, so that any input (non-manifold,
+// open, many components) round-trips with its vertex order and faces intact.
+
+#ifndef CGAL_CONTENT_AWARE_RESIZING_3_MODEL_IO_H
+#define CGAL_CONTENT_AWARE_RESIZING_3_MODEL_IO_H
+
+#include <CGAL/Content_aware_resizing_3/types.h>
+
+#include <string>
+
+namespace CGAL {
+namespace Content_aware_resizing_3 {
+
+/// true for the extensions read and written: .off .obj .ply .stl (any case)
+bool is_supported_model_path(const std::string& path);
+
+/// reads an OFF, OBJ, PLY or STL file and validates it: at least one polygon,
+/// every index in range, every coordinate finite, some polygon of non-zero
+/// area. Throws `Input_error` with a one-line message naming file and problem.
+Polygon_soup read_model(const std::string& path);
+
+/// writes `soup` in the format of the path's extension, atomically: a
+/// temporary file beside the target is renamed over it only once complete,
+/// so a failure never leaves a partial file. Throws `Input_error` if the
+/// path is unwritable or its extension unknown.
+void write_model(const std::string& path, const Polygon_soup& soup);
+
+}  // namespace Content_aware_resizing_3
+}  // namespace CGAL
+
+#endif

@@ -1,0 +1,98 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The whole pipeline on plain arrays: protective mesh, embedding, importance
+// transfer, prefactored solver, interpolation, fold-over guard.
+
+#ifndef CGAL_CONTENT_AWARE_RESIZING_3_MODEL_RESIZER_H
+#define CGAL_CONTENT_AWARE_RESIZING_3_MODEL_RESIZER_H
+
+#include <CGAL/Content_aware_resizing_3/embedding.h>
+#include <CGAL/Content_aware_resizing_3/protective_mesh.h>
+#include <CGAL/Content_aware_resizing_3/resizing_solver.h>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Content_aware_resizing_3 {
+
+/// \ingroup PkgContentAwareResizing3Ref
+/// Everything that decides a resizing, besides the model, its importance and
+/// the target. Lengths are fractions of the model's bounding-box diagonal.
+struct Resizing_options {
+  Protective_mesh_options protective_mesh;
+  Solver_options solver;
+  /// content weight of fully important regions over unimportant ones
+  double contrast = 1000;
+  /// relative tolerance on the model's own extent per axis: the box target
+  /// is corrected (secant steps, back-substitution only) until the model's
+  /// extent meets the requested one within it. Pulling the extreme vertices
+  /// instead acts as point loads and folds tetrahedra around them.
+  double extent_tolerance = 0.002;
+  /// solves allowed for meeting `extent_tolerance`
+  int extent_iterations = 5;
+  /// attempts after a folded result, each with 4x the smoothness and 2x the
+  /// progressive steps
+  int retries = 2;
+  /// progress messages (stage names); empty for silence
+  std::function<void(const std::string&)> log;
+};
+
+/// What one resizing produced.
+struct Resizing_result {
+  std::vector<Vec3> points;        ///< new position of every model point
+  Solve_result mesh;               ///< the deformed protective mesh
+  Vec3 box_scale{{1, 1, 1}};       ///< scale of the protective box that gave the model its extent
+  int solves = 0;                  ///< solves made (extent correction and retries)
+  int retries_used = 0;
+  double interpolate_seconds = 0;
+};
+
+/// Time spent building a resizer.
+struct Preparation_timings {
+  double tetmesh = 0, embed = 0, importance = 0, factor = 0;
+};
+
+/// \ingroup PkgContentAwareResizing3Ref
+/// @brief resizes one model to any number of targets: the protective mesh,
+/// the embedding and the factorisation are built once by the constructor;
+/// `resize()` only back-substitutes (unless it must retry after a fold).
+///
+/// The result of `resize(s)` does not depend on earlier calls: a re-solve
+/// equals a fresh solve.
+class Model_resizer {
+ public:
+  /// `points` and `triangles` describe the model (any soup); `importance`
+  /// holds a value in [0,1] per point.
+  Model_resizer(const std::vector<Vec3>& points,
+                const std::vector<std::array<std::size_t, 3>>& triangles,
+                const std::vector<double>& importance, Resizing_options options = {});
+  ~Model_resizer();
+
+  /// the model scaled by `scale` per axis, content-aware; throws
+  /// `Resizing_failure` if every attempt folds a tetrahedron
+  Resizing_result resize(const Vec3& scale) const;
+
+  const Protective_mesh& protective_mesh() const;
+  const Embedding& embedding() const;
+  /// importance of the protective mesh's vertices
+  const std::vector<double>& mesh_importance() const;
+  const Preparation_timings& timings() const;
+  /// the model's bounding box (the target box is its scaled copy)
+  const Axis_box& model_box() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+};
+
+/// checks a target scale: three finite factors in (0, 1000]; throws `Input_error`
+void validate_scale(const Vec3& scale);
+
+}  // namespace Content_aware_resizing_3
+}  // namespace CGAL
+
+#endif

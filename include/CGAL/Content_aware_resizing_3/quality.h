@@ -1,0 +1,55 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// How a result is judged (DESIGN.md): measures on the output against the
+// input, same vertex order, always next to naive scaling.
+
+#ifndef CGAL_CONTENT_AWARE_RESIZING_3_QUALITY_H
+#define CGAL_CONTENT_AWARE_RESIZING_3_QUALITY_H
+
+#include <CGAL/Content_aware_resizing_3/types.h>
+
+#include <array>
+#include <vector>
+
+namespace CGAL {
+namespace Content_aware_resizing_3 {
+
+/// the naive non-uniform scaling diag(scale) about the centre of `points`' bounding box
+std::vector<Vec3> naive_scaling(const std::vector<Vec3>& points, const Vec3& scale);
+
+/// per triangle, s1/s2 - 1 of the linear map from the triangle's plane before
+/// to its plane after (0 for a similarity); 0 for triangles of zero area
+std::vector<double> face_anisotropy(const std::vector<Vec3>& before,
+                                    const std::vector<Vec3>& after,
+                                    const std::vector<std::array<std::size_t, 3>>& triangles);
+
+struct Anisotropy_summary {
+  double mean = 0;  ///< weighted by the triangles' areas before
+  double max = 0;
+  std::size_t triangles = 0;
+};
+
+/// area-weighted mean and max of `anisotropy` over the triangles with `selected[t]`
+Anisotropy_summary summarize_anisotropy(const std::vector<Vec3>& before,
+                                        const std::vector<std::array<std::size_t, 3>>& triangles,
+                                        const std::vector<double>& anisotropy,
+                                        const std::vector<bool>& selected);
+
+/// triangles whose normal after is opposite to their normal under `reference`
+/// (the naive scaling), i.e. turned inside out
+std::size_t flipped_faces(const std::vector<Vec3>& reference, const std::vector<Vec3>& after,
+                          const std::vector<std::array<std::size_t, 3>>& triangles);
+
+/// per axis, |extent after - extent of target| / extent of target
+Vec3 extent_error(const std::vector<Vec3>& after, const Axis_box& target);
+
+/// RMS residual of the best similarity (Umeyama) from the `vertices` before
+/// to after, over the diagonal of their box before times the fitted scale
+double part_shape_error(const std::vector<Vec3>& before, const std::vector<Vec3>& after,
+                        const std::vector<std::size_t>& vertices);
+
+}  // namespace Content_aware_resizing_3
+}  // namespace CGAL
+
+#endif

@@ -1,0 +1,129 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Content_aware_resizing_3/model_io.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/polygon_soup_io.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace CGAL {
+namespace Content_aware_resizing_3 {
+namespace {
+
+using Point = Exact_predicates_inexact_constructions_kernel::Point_3;
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  return ext;
+}
+
+double twice_area(const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 u{b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+  const Vec3 v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const Vec3 n{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  return std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+}
+
+void validate(const std::string& path, const Polygon_soup& soup) {
+  if (soup.points.empty() || soup.polygons.empty())
+    throw Input_error(path + ": no faces could be read (empty, truncated or not a mesh)");
+  for (std::size_t i = 0; i < soup.points.size(); ++i)
+    for (double c : soup.points[i])
+      if (!std::isfinite(c))
+        throw Input_error(path + ": vertex " + std::to_string(i) + " has a non-finite coordinate");
+  bool some_area = false;
+  for (std::size_t f = 0; f < soup.polygons.size(); ++f) {
+    const auto& p = soup.polygons[f];
+    if (p.size() < 3)
+      throw Input_error(path + ": face " + std::to_string(f) + " has fewer than 3 vertices");
+    for (std::size_t v : p)
+      if (v >= soup.points.size())
+        throw Input_error(path + ": face " + std::to_string(f) + " references missing vertex " +
+                          std::to_string(v));
+    for (std::size_t k = 1; k + 1 < p.size() && !some_area; ++k)
+      some_area = twice_area(soup.points[p[0]], soup.points[p[k]], soup.points[p[k + 1]]) > 0;
+  }
+  if (!some_area) throw Input_error(path + ": every face is degenerate (zero area)");
+}
+
+}  // namespace
+
+bool is_supported_model_path(const std::string& path) {
+  const std::string ext = lower_extension(path);
+  return ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".stl";
+}
+
+Polygon_soup read_model(const std::string& path) {
+  if (!is_supported_model_path(path))
+    throw Input_error(path + ": unknown model format (use .off, .obj, .ply or .stl)");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw Input_error(path + ": no such file");
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) throw Input_error(path + ": cannot be opened for reading");
+  }
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t>> polygons;
+  bool ok = false;
+  try {
+    ok = CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false));
+  } catch (const std::exception& e) {
+    throw Input_error(path + ": unreadable mesh (" + e.what() + ")");
+  }
+  if (!ok && points.empty())
+    throw Input_error(path + ": unreadable mesh (malformed or truncated file)");
+  Polygon_soup soup;
+  soup.points.reserve(points.size());
+  for (const Point& p : points) soup.points.push_back({p.x(), p.y(), p.z()});
+  soup.polygons = std::move(polygons);
+  validate(path, soup);
+  return soup;
+}
+
+void write_model(const std::string& path, const Polygon_soup& soup) {
+  if (!is_supported_model_path(path))
+    throw Input_error(path + ": unknown output format (use .off, .obj, .ply or .stl)");
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec))
+    throw Input_error(path + ": output folder does not exist");
+  // same folder, so the final rename is atomic; same extension, so CGAL picks the format
+  const fs::path temporary =
+      folder / (".tmp-" + target.stem().string() + "-" + std::to_string(::getpid()) +
+                target.extension().string());
+  std::vector<Point> points;
+  points.reserve(soup.points.size());
+  for (const Vec3& p : soup.points) points.emplace_back(p[0], p[1], p[2]);
+  bool ok = false;
+  try {
+    ok = CGAL::IO::write_polygon_soup(temporary.string(), points, soup.polygons,
+                                      CGAL::parameters::stream_precision(17));
+  } catch (const std::exception&) {
+    ok = false;
+  }
+  if (!ok || !fs::exists(temporary, ec)) {
+    fs::remove(temporary, ec);
+    throw Input_error(path + ": cannot be written");
+  }
+  fs::rename(temporary, target, ec);
+  if (ec) {
+    fs::remove(temporary, ec);
+    throw Input_error(path + ": cannot be written (" + ec.message() + ")");
+  }
+}
+
+}  // namespace Content_aware_resizing_3
+}  // namespace CGAL

@@ -1,0 +1,174 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Content_aware_resizing_3/importance_transfer.h>
+#include <CGAL/Content_aware_resizing_3/model_resizer.h>
+
+#include <chrono>
+#include <cmath>
+
+namespace CGAL {
+namespace Content_aware_resizing_3 {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Samples on the model closer than this (fraction of the diagonal) make sure
+// that every tetrahedron a large face crosses receives the face's importance.
+constexpr double sample_spacing = 0.01;
+
+}  // namespace
+
+void validate_scale(const Vec3& scale) {
+  for (int a = 0; a < 3; ++a)
+    if (!std::isfinite(scale[a]) || !(scale[a] > 0) || scale[a] > 1000)
+      throw Input_error("scale factor " + std::to_string(a + 1) +
+                        " must be finite, positive and at most 1000");
+}
+
+struct Model_resizer::Impl {
+  Resizing_options options;
+  Axis_box model_box;
+  Protective_mesh mesh;
+  Embedding embedding;  // of the model's points
+  std::vector<double> mesh_importance;
+  std::unique_ptr<Resizing_solver> solver;
+  Preparation_timings timings;
+
+  void log(const std::string& message) const {
+    if (options.log) options.log(message);
+  }
+  Solver_options retry_options(int attempt) const {
+    Solver_options s = options.solver;
+    s.smoothness *= std::pow(4.0, attempt);
+    s.steps *= 1 << attempt;
+    return s;
+  }
+  Resizing_result solve_to_extent(const Resizing_solver& solver, const Vec3& scale) const;
+  std::unique_ptr<Resizing_solver> make_solver(const Solver_options& s) const {
+    return std::make_unique<Resizing_solver>(mesh, mesh_importance, options.contrast,
+                                             std::vector<Point_constraint>(), s);
+  }
+};
+
+Model_resizer::Model_resizer(const std::vector<Vec3>& points,
+                             const std::vector<std::array<std::size_t, 3>>& triangles,
+                             const std::vector<double>& importance, Resizing_options options)
+    : m_impl(std::make_unique<Impl>()) {
+  Impl& m = *m_impl;
+  m.options = std::move(options);
+  if (points.empty()) throw Input_error("the model has no points");
+  if (importance.size() != points.size())
+    throw std::invalid_argument("Model_resizer: one importance value per point expected");
+  for (double w : importance)
+    if (!(w >= 0 && w <= 1)) throw Input_error("importance values must lie in [0,1]");
+  if (!(m.options.protective_mesh.margin > 0) || m.options.protective_mesh.margin > 10)
+    throw Input_error("margin must be positive and at most 10");
+  if (!(m.options.extent_tolerance > 0) || m.options.extent_iterations < 1)
+    throw Input_error("extent tolerance must be positive, with at least one iteration");
+  m.model_box = bounding_box(points);
+  const double diagonal = m.model_box.diagonal();
+  if (!(diagonal > 0) || !std::isfinite(diagonal))
+    throw Input_error("the model has no extent (all points coincide)");
+
+  Polygon_soup soup{points, {}};
+  for (const auto& t : triangles) soup.polygons.push_back({t[0], t[1], t[2]});
+  const Importance_samples samples = sample_importance(soup, importance, sample_spacing * diagonal);
+
+  m.log("protective mesh");
+  auto t0 = std::chrono::steady_clock::now();
+  m.mesh = make_protective_mesh(m.model_box.enlarged(m.options.protective_mesh.margin), diagonal,
+                                samples.points, samples.importance, m.options.protective_mesh);
+  m.timings.tetmesh = seconds_since(t0);
+
+  m.log("embedding");
+  t0 = std::chrono::steady_clock::now();
+  const Embedding sample_embedding =
+      embed_points(m.mesh, tet_neighbors(m.mesh.tets), samples.points);
+  m.embedding.tet.assign(sample_embedding.tet.begin(), sample_embedding.tet.begin() + points.size());
+  m.embedding.weights.assign(sample_embedding.weights.begin(),
+                             sample_embedding.weights.begin() + points.size());
+  m.timings.embed = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  m.mesh_importance = transfer_importance(m.mesh, sample_embedding, samples.importance);
+  m.timings.importance = seconds_since(t0);
+
+  m.log("factorisation");
+  m.solver = m.make_solver(m.options.solver);
+  m.timings.factor = m.solver->factor_seconds();
+}
+
+Model_resizer::~Model_resizer() = default;
+
+// Solves for `scale`, correcting the protective box's target per axis until
+// the model's own extent is `scale` times its original one: the important
+// parts do not stretch, so the box must stretch more (or less) than the model.
+Resizing_result Model_resizer::Impl::solve_to_extent(const Resizing_solver& solver,
+                                                     const Vec3& scale) const {
+  Resizing_result r;
+  Vec3 box_scale = scale, previous_scale{}, previous_extent{};
+  for (int it = 0; it < options.extent_iterations; ++it) {
+    r.mesh = solver.solve(box_scale, {});
+    r.points = embedding.interpolate(mesh, r.mesh.positions);
+    ++r.solves;
+    r.box_scale = box_scale;
+    const Axis_box got = bounding_box(r.points);
+    bool converged = true;
+    Vec3 next = box_scale;
+    for (int a = 0; a < 3; ++a) {
+      const double wanted = scale[a] * model_box.extent(a);
+      if (!(model_box.extent(a) > 0) ||
+          std::abs(got.extent(a) - wanted) <= options.extent_tolerance * wanted)
+        continue;
+      converged = false;
+      // secant on the model's extent as a function of the box scale; the first
+      // step assumes they change alike
+      double slope = model_box.extent(a);
+      if (it > 0 && box_scale[a] != previous_scale[a])
+        slope = (got.extent(a) - previous_extent[a]) / (box_scale[a] - previous_scale[a]);
+      if (!(slope > 0.05 * model_box.extent(a))) slope = model_box.extent(a);
+      next[a] = std::max(box_scale[a] + (wanted - got.extent(a)) / slope, 0.05 * scale[a]);
+    }
+    if (converged || r.mesh.inverted_tets > 0) break;
+    for (int a = 0; a < 3; ++a) previous_extent[a] = got.extent(a);
+    previous_scale = box_scale;
+    box_scale = next;
+  }
+  return r;
+}
+
+Resizing_result Model_resizer::resize(const Vec3& scale) const {
+  validate_scale(scale);
+  const Impl& m = *m_impl;
+  m.log("solve");
+  Resizing_result result = m.solve_to_extent(*m.solver, scale);
+  for (int attempt = 1; result.mesh.inverted_tets > 0 && attempt <= m.options.retries; ++attempt) {
+    m.log("retry " + std::to_string(attempt) + ": " + std::to_string(result.mesh.inverted_tets) +
+          " inverted tetrahedra, more smoothing and steps");
+    const int solves = result.solves;
+    result = m.solve_to_extent(*m.make_solver(m.retry_options(attempt)), scale);
+    result.solves += solves;
+    result.retries_used = attempt;
+  }
+  if (result.mesh.inverted_tets > 0)
+    throw Resizing_failure("no fold-free result: " + std::to_string(result.mesh.inverted_tets) +
+                           " tetrahedra still inverted after " +
+                           std::to_string(m.options.retries) +
+                           " retries (try a smaller stretch, lower --contrast or more --margin)");
+  // the interpolation is timed alone for the report (solve_to_extent needs it too)
+  const auto t0 = std::chrono::steady_clock::now();
+  result.points = m.embedding.interpolate(m.mesh, result.mesh.positions);
+  result.interpolate_seconds = seconds_since(t0);
+  return result;
+}
+
+const Protective_mesh& Model_resizer::protective_mesh() const { return m_impl->mesh; }
+const Embedding& Model_resizer::embedding() const { return m_impl->embedding; }
+const std::vector<double>& Model_resizer::mesh_importance() const { return m_impl->mesh_importance; }
+const Preparation_timings& Model_resizer::timings() const { return m_impl->timings; }
+const Axis_box& Model_resizer::model_box() const { return m_impl->model_box; }
+
+}  // namespace Content_aware_resizing_3
+}  // namespace CGAL

@@ -1,0 +1,245 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The only translation unit that instantiates Mesh_3 (about 100 s and 4 GB to
+// compile); everything downstream sees plain arrays.
+#include <CGAL/Content_aware_resizing_3/protective_mesh.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
+#include <CGAL/Mesh_criteria_3.h>
+#include <CGAL/Mesh_triangulation_3.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/make_mesh_3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <unordered_map>
+
+namespace CGAL {
+namespace Content_aware_resizing_3 {
+namespace {
+
+using K = Exact_predicates_inexact_constructions_kernel;
+using Point = K::Point_3;
+using Box_surface = Surface_mesh<Point>;
+using Domain = Polyhedral_mesh_domain_with_features_3<K, Box_surface>;
+using Tr = Mesh_triangulation_3<Domain, Default, Sequential_tag>::type;
+using C3t3 = Mesh_complex_3_in_triangulation_3<Tr, Domain::Corner_index, Domain::Curve_index>;
+using Criteria = Mesh_criteria_3<Tr>;
+
+// Mean tet volume per cubed cell_size bound, measured on Mesh_3 output with
+// radius-edge ratio 3 after perturb + exude (see bench/RESULTS.md); used to
+// pick the element size that gives the requested number of tets.
+constexpr double tet_volume_per_cubed_size = 0.23;
+
+Box_surface triangulated_box(const Axis_box& b) {
+  Box_surface m;
+  std::array<Box_surface::Vertex_index, 8> v;
+  for (int i = 0; i < 8; ++i)
+    v[i] = m.add_vertex(Point(i & 1 ? b.max[0] : b.min[0], i & 2 ? b.max[1] : b.min[1],
+                              i & 4 ? b.max[2] : b.min[2]));
+  // each face as two outward triangles (corner bits: x=1, y=2, z=4)
+  const int quads[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
+  for (const auto& q : quads) {
+    m.add_face(v[q[0]], v[q[1]], v[q[2]]);
+    m.add_face(v[q[0]], v[q[2]], v[q[3]]);
+  }
+  return m;
+}
+
+// Distance to the nearest of a set of points (k-d tree).
+class Nearest_distance {
+ public:
+  explicit Nearest_distance(const std::vector<Point>& points)
+      : m_tree(points.begin(), points.end()) {
+    m_tree.build();
+  }
+  bool empty() const { return m_tree.size() == 0; }
+  double operator()(const Point& p) const {
+    Search search(m_tree, p, 1);
+    return std::sqrt(search.begin()->second);
+  }
+
+ private:
+  using Traits = Search_traits_3<K>;
+  using Search = Orthogonal_k_neighbor_search<Traits>;
+  typename Search::Tree m_tree;
+};
+
+// Element size: coarse far away, finer within reach of the model, finest at
+// important samples, growing linearly with distance (the grading).
+struct Sizing {
+  std::shared_ptr<Nearest_distance> to_model, to_important;
+  double coarse = 1, model_size = 1, important_size = 1, grading = 0.5;
+
+  double operator()(const Point& p) const {
+    double h = coarse;
+    if (!to_model->empty()) h = std::min(h, model_size + grading * (*to_model)(p));
+    if (!to_important->empty()) h = std::min(h, important_size + grading * (*to_important)(p));
+    return h;
+  }
+  template <typename Index>
+  double operator()(const Point& p, int, const Index&) const {
+    return (*this)(p);
+  }
+};
+
+// Sizing whose coarse size is `coarse`, the others in fixed ratio to it.
+void set_scale(Sizing& s, double coarse, double refinement) {
+  s.coarse = coarse;
+  s.important_size = coarse / refinement;
+  s.model_size = coarse / std::sqrt(refinement);
+}
+
+// Chooses the coarse size so that the expected number of tets, integrated
+// over a grid of the box, meets the target (bisection on a log scale).
+void fit_sizing_to_tet_count(Sizing& s, const Axis_box& box, std::size_t target,
+                             double refinement) {
+  constexpr int n = 20;
+  std::vector<double> d_model, d_imp;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        const Point p(box.min[0] + (i + 0.5) / n * box.extent(0),
+                      box.min[1] + (j + 0.5) / n * box.extent(1),
+                      box.min[2] + (k + 0.5) / n * box.extent(2));
+        d_model.push_back(s.to_model->empty() ? 1e300 : (*s.to_model)(p));
+        d_imp.push_back(s.to_important->empty() ? 1e300 : (*s.to_important)(p));
+      }
+  const double cell_volume = box.extent(0) * box.extent(1) * box.extent(2) / (n * n * n);
+  auto expected_tets = [&](double coarse) {
+    set_scale(s, coarse, refinement);
+    double count = 0;
+    for (std::size_t c = 0; c < d_model.size(); ++c) {
+      const double h = std::min({s.coarse, s.model_size + s.grading * d_model[c],
+                                 s.important_size + s.grading * d_imp[c]});
+      count += cell_volume / (tet_volume_per_cubed_size * h * h * h);
+    }
+    return count;
+  };
+  double lo = 1e-4 * box.diagonal(), hi = box.diagonal();
+  for (int it = 0; it < 60; ++it) {
+    const double mid = std::sqrt(lo * hi);
+    (expected_tets(mid) > double(target) ? lo : hi) = mid;
+  }
+  set_scale(s, hi, refinement);
+}
+
+Vec3 sub(const Vec3& a, const Vec3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+}  // namespace
+
+double signed_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  return dot(cross(sub(b, a), sub(c, a)), sub(d, a)) / 6.0;
+}
+
+double min_dihedral_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  const Vec3 p[4] = {a, b, c, d};
+  // outward-or-inward normal of the face opposite each vertex, consistently inward
+  Vec3 n[4];
+  for (int i = 0; i < 4; ++i) {
+    const Vec3 &u = p[(i + 1) % 4], &v = p[(i + 2) % 4], &w = p[(i + 3) % 4];
+    n[i] = cross(sub(v, u), sub(w, u));
+    if (dot(n[i], sub(p[i], u)) < 0) n[i] = {-n[i][0], -n[i][1], -n[i][2]};
+  }
+  double smallest = 180;
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j) {
+      const double cosine =
+          -dot(n[i], n[j]) / std::sqrt(dot(n[i], n[i]) * dot(n[j], n[j]));
+      smallest = std::min(smallest, std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / M_PI);
+    }
+  return smallest;
+}
+
+Protective_mesh make_protective_mesh(const Axis_box& box, double model_diagonal,
+                                     const std::vector<Vec3>& samples,
+                                     const std::vector<double>& sample_importance,
+                                     const Protective_mesh_options& options) {
+  if (!(options.refinement >= 1)) throw Input_error("refinement must be at least 1");
+  if (options.target_tets < 100) throw Input_error("the protective mesh needs at least 100 tets");
+  std::vector<Point> model_points, important_points;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    const Point p(samples[i][0], samples[i][1], samples[i][2]);
+    model_points.push_back(p);
+    if (sample_importance[i] >= 0.5) important_points.push_back(p);
+  }
+  Sizing sizing;
+  sizing.to_model = std::make_shared<Nearest_distance>(model_points);
+  sizing.to_important = std::make_shared<Nearest_distance>(important_points);
+  sizing.grading = options.grading;
+  fit_sizing_to_tet_count(sizing, box, options.target_tets, options.refinement);
+
+  Box_surface surface = triangulated_box(box);
+  Domain domain(surface);
+  domain.detect_features();
+  namespace p = CGAL::parameters;
+  Criteria criteria(p::edge_size = sizing, p::facet_angle = 25, p::facet_size = sizing,
+                    p::facet_distance = 1e-3 * model_diagonal, p::cell_radius_edge_ratio = 3,
+                    p::cell_size = sizing);
+  C3t3 c3t3 = make_mesh_3<C3t3>(domain, criteria, p::perturb(), p::exude(), p::no_lloyd(),
+                                p::no_odt());
+
+  Protective_mesh mesh;
+  mesh.box = box;
+  std::unordered_map<Tr::Vertex_handle, std::size_t> index;
+  auto index_of = [&](Tr::Vertex_handle v) {
+    auto [it, inserted] = index.emplace(v, mesh.points.size());
+    if (inserted) {
+      const Point& q = v->point().point();
+      mesh.points.push_back({q.x(), q.y(), q.z()});
+    }
+    return it->second;
+  };
+  for (auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c)
+    mesh.tets.push_back({index_of(c->vertex(0)), index_of(c->vertex(1)), index_of(c->vertex(2)),
+                         index_of(c->vertex(3))});
+
+  // Mesh_3 puts face vertices within an ulp of the face, sometimes outside.
+  const double tolerance = 1e-9 * box.diagonal();
+  mesh.box_faces.assign(mesh.points.size(), 0);
+  for (std::size_t v = 0; v < mesh.points.size(); ++v)
+    for (int a = 0; a < 3; ++a) {
+      double& x = mesh.points[v][a];
+      if (std::abs(x - box.min[a]) <= tolerance) {
+        x = box.min[a];
+        mesh.box_faces[v] |= 1u << (2 * a);
+      } else if (std::abs(x - box.max[a]) <= tolerance) {
+        x = box.max[a];
+        mesh.box_faces[v] |= 1u << (2 * a + 1);
+      }
+    }
+
+  double volume = 0;
+  mesh.min_dihedral_deg = 180;
+  for (auto& t : mesh.tets) {
+    const auto& P = mesh.points;
+    double vol = signed_volume(P[t[0]], P[t[1]], P[t[2]], P[t[3]]);
+    if (vol < 0) {
+      std::swap(t[2], t[3]);
+      vol = -vol;
+    }
+    volume += vol;
+    mesh.min_dihedral_deg =
+        std::min(mesh.min_dihedral_deg, min_dihedral_angle_deg(P[t[0]], P[t[1]], P[t[2]], P[t[3]]));
+  }
+  const double box_volume = box.extent(0) * box.extent(1) * box.extent(2);
+  if (mesh.tets.empty() || std::abs(volume - box_volume) > 1e-8 * box_volume)
+    throw Resizing_failure("the protective mesh does not fill its box (volume " +
+                           std::to_string(volume) + " of " + std::to_string(box_volume) + ")");
+  return mesh;
+}
+
+}  // namespace Content_aware_resizing_3
+}  // namespace CGAL

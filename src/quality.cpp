@@ -1,0 +1,108 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Content_aware_resizing_3/quality.h>
+
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+
+namespace CGAL {
+namespace Content_aware_resizing_3 {
+namespace {
+Eigen::Vector3d vec(const Vec3& p) { return {p[0], p[1], p[2]}; }
+}  // namespace
+
+std::vector<Vec3> naive_scaling(const std::vector<Vec3>& points, const Vec3& scale) {
+  const Axis_box box = bounding_box(points);
+  std::vector<Vec3> out(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i)
+    for (int a = 0; a < 3; ++a) out[i][a] = box.center(a) + scale[a] * (points[i][a] - box.center(a));
+  return out;
+}
+
+std::vector<double> face_anisotropy(const std::vector<Vec3>& before,
+                                    const std::vector<Vec3>& after,
+                                    const std::vector<std::array<std::size_t, 3>>& triangles) {
+  std::vector<double> out(triangles.size(), 0.0);
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const auto& f = triangles[t];
+    const Eigen::Vector3d e1 = vec(before[f[1]]) - vec(before[f[0]]);
+    const Eigen::Vector3d e2 = vec(before[f[2]]) - vec(before[f[0]]);
+    const Eigen::Vector3d n = e1.cross(e2);
+    if (n.norm() <= 1e-14 * e1.squaredNorm() || e1.norm() == 0) continue;
+    // the triangle in its own orthonormal 2D frame
+    const Eigen::Vector3d u = e1.normalized(), v = n.normalized().cross(u);
+    Eigen::Matrix2d E;
+    E << e1.dot(u), e2.dot(u), e1.dot(v), e2.dot(v);
+    Eigen::Matrix<double, 3, 2> F;
+    F.col(0) = vec(after[f[1]]) - vec(after[f[0]]);
+    F.col(1) = vec(after[f[2]]) - vec(after[f[0]]);
+    const Eigen::Matrix<double, 3, 2> M = F * E.inverse();
+    const Eigen::Vector2d s = Eigen::JacobiSVD<Eigen::Matrix<double, 3, 2>>(M).singularValues();
+    out[t] = s(1) > 0 ? s(0) / s(1) - 1 : std::numeric_limits<double>::infinity();
+  }
+  return out;
+}
+
+Anisotropy_summary summarize_anisotropy(const std::vector<Vec3>& before,
+                                        const std::vector<std::array<std::size_t, 3>>& triangles,
+                                        const std::vector<double>& anisotropy,
+                                        const std::vector<bool>& selected) {
+  Anisotropy_summary s;
+  double area_sum = 0, weighted = 0;
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    if (!selected[t]) continue;
+    const auto& f = triangles[t];
+    const double area =
+        0.5 * (vec(before[f[1]]) - vec(before[f[0]])).cross(vec(before[f[2]]) - vec(before[f[0]])).norm();
+    area_sum += area;
+    weighted += area * anisotropy[t];
+    s.max = std::max(s.max, anisotropy[t]);
+    ++s.triangles;
+  }
+  s.mean = area_sum > 0 ? weighted / area_sum : 0;
+  return s;
+}
+
+std::size_t flipped_faces(const std::vector<Vec3>& reference, const std::vector<Vec3>& after,
+                          const std::vector<std::array<std::size_t, 3>>& triangles) {
+  std::size_t flipped = 0;
+  for (const auto& f : triangles) {
+    auto normal = [&](const std::vector<Vec3>& p) {
+      return (vec(p[f[1]]) - vec(p[f[0]])).cross(vec(p[f[2]]) - vec(p[f[0]]));
+    };
+    if (normal(reference).dot(normal(after)) < 0) ++flipped;
+  }
+  return flipped;
+}
+
+Vec3 extent_error(const std::vector<Vec3>& after, const Axis_box& target) {
+  const Axis_box box = bounding_box(after);
+  Vec3 e;
+  for (int a = 0; a < 3; ++a)
+    e[a] = target.extent(a) > 0 ? std::abs(box.extent(a) - target.extent(a)) / target.extent(a)
+                                : std::abs(box.extent(a));
+  return e;
+}
+
+double part_shape_error(const std::vector<Vec3>& before, const std::vector<Vec3>& after,
+                        const std::vector<std::size_t>& vertices) {
+  if (vertices.size() < 3) return 0;
+  Eigen::Matrix3Xd src(3, Eigen::Index(vertices.size())), dst(3, Eigen::Index(vertices.size()));
+  std::vector<Vec3> region;
+  for (std::size_t k = 0; k < vertices.size(); ++k) {
+    src.col(Eigen::Index(k)) = vec(before[vertices[k]]);
+    dst.col(Eigen::Index(k)) = vec(after[vertices[k]]);
+    region.push_back(before[vertices[k]]);
+  }
+  const Eigen::Matrix4d T = Eigen::umeyama(src, dst, true);
+  const double scale = std::cbrt(T.topLeftCorner<3, 3>().determinant());
+  const Eigen::Matrix3Xd fitted = (T.topLeftCorner<3, 3>() * src).colwise() + T.topRightCorner<3, 1>();
+  const double rms = std::sqrt((fitted - dst).colwise().squaredNorm().mean());
+  return rms / (bounding_box(region).diagonal() * scale);
+}
+
+}  // namespace Content_aware_resizing_3
+}  // namespace CGAL

@@ -1,0 +1,403 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Per coordinate c the energy is a quadratic in the c-th coordinates x of the
+// mesh vertices:
+//   sum_t a_t |grad_t x - S_t[c,:]|^2                         (content)
+// + smoothness * sum_{t~t'} u_tt' |grad_t x - grad_t' x|^2    (paper's F_R)
+// + sum_k w_k (B_k x - value_k)^2                             (soft constraints)
+// with x fixed on the box faces normal to c, free on the others (sliding).
+// S_t, the closest similarity to the current gradient, comes from the local
+// step; so the matrix is fixed and every global step is back-substitution.
+#include <CGAL/Content_aware_resizing_3/mean_value_coordinates_3.h>
+#include <CGAL/Content_aware_resizing_3/resizing_solver.h>
+
+#include <tbb/parallel_for.h>
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#ifdef CAR3_HAS_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+
+namespace CGAL {
+namespace Content_aware_resizing_3 {
+
+namespace {
+
+using Sparse = Eigen::SparseMatrix<double>;
+using Triplets = std::vector<Eigen::Triplet<double>>;
+#ifdef CAR3_HAS_CHOLMOD
+using Factorization = Eigen::CholmodSupernodalLLT<Sparse>;
+#else
+using Factorization = Eigen::SimplicialLDLT<Sparse>;
+#endif
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Gradients of the four linear basis functions of a tetrahedron, so that
+// the deformation gradient is J = sum_k p'_k grad_k^T.
+struct Tet_gradients {
+  std::array<Eigen::Vector3d, 4> grad;
+  double volume;
+};
+
+Eigen::Vector3d vec(const Vec3& p) { return {p[0], p[1], p[2]}; }
+
+Tet_gradients tet_gradients(const Protective_mesh& mesh, const std::array<std::size_t, 4>& t) {
+  Eigen::Matrix3d D;
+  for (int k = 0; k < 3; ++k) D.col(k) = vec(mesh.points[t[k + 1]]) - vec(mesh.points[t[0]]);
+  const Eigen::Matrix3d Dinv = D.inverse();
+  Tet_gradients g;
+  g.volume = D.determinant() / 6.0;
+  for (int k = 0; k < 3; ++k) g.grad[k + 1] = Dinv.row(k).transpose();
+  g.grad[0] = -(g.grad[1] + g.grad[2] + g.grad[3]);
+  return g;
+}
+
+Eigen::Matrix3d deformation_gradient(const Tet_gradients& g, const std::array<std::size_t, 4>& t,
+                                     const std::vector<Vec3>& x) {
+  Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
+  for (int k = 0; k < 4; ++k) J += vec(x[t[k]]) * g.grad[k].transpose();
+  return J;
+}
+
+// Closest scale x rotation (or pure scale) to J in the Frobenius norm.
+Eigen::Matrix3d closest_similarity(const Eigen::Matrix3d& J, bool rotations,
+                                   double smallest_scale) {
+  if (!rotations)
+    return std::max(J.trace() / 3.0, smallest_scale) * Eigen::Matrix3d::Identity();
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d U = svd.matrixU();
+  Eigen::Vector3d sigma = svd.singularValues();
+  if ((U * svd.matrixV().transpose()).determinant() < 0) {
+    U.col(2) *= -1;
+    sigma(2) *= -1;
+  }
+  const double s = std::max(sigma.sum() / 3.0, smallest_scale);
+  return s * U * svd.matrixV().transpose();
+}
+
+// Adds the rows of (one quadratic form) w * |sum_k c_k x_{v_k}|^2.
+void add_squared_row(Triplets& out, const std::vector<std::pair<std::size_t, double>>& row,
+                     double w) {
+  for (const auto& [i, a] : row)
+    for (const auto& [j, b] : row) out.emplace_back(int(i), int(j), w * a * b);
+}
+
+// F_R: sum over adjacent tetrahedra of u |grad_t x - grad_t' x|^2, one row per
+// gradient component, u the pair's mean weight times its mean volume.
+void add_jacobian_smoothness(Triplets& out, const Protective_mesh& mesh,
+                             const std::vector<Tet_gradients>& g,
+                             const std::vector<double>& tet_weight, double lambda) {
+  const auto neighbors = tet_neighbors(mesh.tets);
+  std::vector<std::pair<std::size_t, double>> row;
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    for (int side = 0; side < 4; ++side) {
+      const std::int64_t n = neighbors[t][side];
+      if (n < 0 || std::size_t(n) < t) continue;
+      const std::size_t u = std::size_t(n);
+      const double w = lambda * 0.25 * (tet_weight[t] + tet_weight[u]) *
+                       (g[t].volume + g[u].volume);
+      for (int comp = 0; comp < 3; ++comp) {
+        // the two tetrahedra share a face: five distinct vertices
+        row.clear();
+        for (int k = 0; k < 4; ++k) row.emplace_back(mesh.tets[t][k], g[t].grad[k](comp));
+        for (int k = 0; k < 4; ++k) {
+          const std::size_t v = mesh.tets[u][k];
+          auto shared = std::find_if(row.begin(), row.end(),
+                                     [v](const auto& entry) { return entry.first == v; });
+          if (shared != row.end()) shared->second -= g[u].grad[k](comp);
+          else row.emplace_back(v, -g[u].grad[k](comp));
+        }
+        add_squared_row(out, row, w);
+      }
+    }
+}
+
+// F_M: each interior vertex keeps its mean-value coordinates with respect to
+// its one-ring (the boundary of the union of its tetrahedra).
+void add_one_ring_mvc(Triplets& out, const Protective_mesh& mesh,
+                      const std::vector<double>& vertex_weight) {
+  std::vector<std::vector<std::size_t>> incident(mesh.points.size());
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    for (std::size_t v : mesh.tets[t]) incident[v].push_back(t);
+  std::vector<Vec3> ring_points;
+  std::vector<std::array<std::size_t, 3>> ring_triangles;
+  std::vector<double> lambda;
+  std::vector<std::pair<std::size_t, double>> row;
+  for (std::size_t v = 0; v < mesh.points.size(); ++v) {
+    if (mesh.box_faces[v]) continue;  // the paper sums over internal vertices only
+    std::map<std::size_t, std::size_t> local;
+    ring_points.clear();
+    ring_triangles.clear();
+    auto local_index = [&](std::size_t w) {
+      auto [it, inserted] = local.emplace(w, ring_points.size());
+      if (inserted) ring_points.push_back(mesh.points[w]);
+      return it->second;
+    };
+    for (std::size_t t : incident[v]) {
+      const auto& q = mesh.tets[t];
+      const int k = int(std::find(q.begin(), q.end(), v) - q.begin());
+      // the face opposite v, oriented outward from v
+      std::array<std::size_t, 3> f{q[(k + 1) % 4], q[(k + 2) % 4], q[(k + 3) % 4]};
+      if (k % 2 == 1) std::swap(f[1], f[2]);
+      ring_triangles.push_back({local_index(f[0]), local_index(f[1]), local_index(f[2])});
+    }
+    mean_value_coordinates_3(ring_points, ring_triangles, mesh.points[v], lambda);
+    row.assign(1, {v, 1.0});
+    for (const auto& [w, i] : local) row.emplace_back(w, -lambda[i]);
+    add_squared_row(out, row, vertex_weight[v]);
+  }
+}
+
+}  // namespace
+
+struct Resizing_solver::Impl {
+  Protective_mesh mesh;
+  Solver_options options;
+  std::vector<Tet_gradients> gradients;
+  std::vector<double> content_weight;  // a_t = weight x volume (zero in paper mode)
+  std::vector<Point_constraint> constraints;
+  double constraint_scale = 1;  // turns relative constraint weights into absolute ones
+  double factor_seconds = 0;
+
+  struct Axis_system {
+    std::vector<std::int64_t> free_index;  // -1 for vertices fixed on a box face
+    std::vector<std::size_t> free_vertices, fixed_vertices;
+    Sparse free_fixed;                     // coupling of free to fixed unknowns
+    std::unique_ptr<Factorization> factor;
+  };
+  std::array<Axis_system, 3> axis;
+
+  void build(const std::vector<double>& importance, double contrast);
+  Eigen::VectorXd content_rhs(int c, const std::vector<Eigen::Matrix3d>& targets) const;
+  void global_step(const Vec3& scale, const std::vector<double>& values,
+                   const std::vector<Eigen::Matrix3d>& targets, std::vector<Vec3>& x) const;
+};
+
+void Resizing_solver::Impl::build(const std::vector<double>& importance, double contrast) {
+  const std::size_t n = mesh.points.size();
+  gradients.reserve(mesh.tets.size());
+  for (const auto& t : mesh.tets) gradients.push_back(tet_gradients(mesh, t));
+  std::vector<double> tet_weight(mesh.tets.size());
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    double mean = 0;
+    for (std::size_t v : mesh.tets[t]) mean += 0.25 * importance[v];
+    tet_weight[t] = 1 + (contrast - 1) * mean;
+  }
+  content_weight.resize(mesh.tets.size());
+  double total = 0;
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    content_weight[t] = tet_weight[t] * gradients[t].volume;
+    total += content_weight[t];
+  }
+  constraint_scale = total / (mesh.box.diagonal() * mesh.box.diagonal());
+
+  // the part of the matrix shared by the three coordinates
+  Triplets shared_entries;
+  shared_entries.reserve(16 * mesh.tets.size() + 3 * 25 * 2 * mesh.tets.size());
+  if (options.energy == Energy::similarity) {
+    for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+          shared_entries.emplace_back(int(mesh.tets[t][i]), int(mesh.tets[t][j]),
+                              content_weight[t] * gradients[t].grad[i].dot(gradients[t].grad[j]));
+  } else {
+    std::vector<double> vertex_weight(n);
+    for (std::size_t v = 0; v < n; ++v)  // volume-free, like the paper's omega_i
+      vertex_weight[v] = (1 + (contrast - 1) * importance[v]) * total /
+                         (mesh.box.extent(0) * mesh.box.extent(1) * mesh.box.extent(2)) *
+                         std::pow(mesh.box.diagonal(), 2) / double(n);
+    add_one_ring_mvc(shared_entries, mesh, vertex_weight);
+    std::fill(content_weight.begin(), content_weight.end(), 0.0);
+  }
+  add_jacobian_smoothness(shared_entries, mesh, gradients, tet_weight, options.smoothness);
+  Sparse shared(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  shared.setFromTriplets(shared_entries.begin(), shared_entries.end());
+  Triplets().swap(shared_entries);
+
+  for (int c = 0; c < 3; ++c) {
+    Axis_system& s = axis[c];
+    s.free_index.assign(n, -1);
+    for (std::size_t v = 0; v < n; ++v) {
+      if (mesh.on_min_face(v, c) || mesh.on_max_face(v, c)) {
+        s.free_index[v] = -std::int64_t(s.fixed_vertices.size()) - 2;
+        s.fixed_vertices.push_back(v);
+      } else {
+        s.free_index[v] = std::int64_t(s.free_vertices.size());
+        s.free_vertices.push_back(v);
+      }
+    }
+    Triplets entries;
+    for (const Point_constraint& k : constraints)
+      if (k.axis == c) {
+        std::vector<std::pair<std::size_t, double>> row;
+        for (int i = 0; i < 4; ++i) row.emplace_back(k.vertices[i], k.weights[i]);
+        add_squared_row(entries, row, k.weight * constraint_scale);
+      }
+    Triplets free_free, free_fixed;
+    free_free.reserve(std::size_t(shared.nonZeros()) + entries.size());
+    auto split = [&](Eigen::Index row, Eigen::Index col, double value) {
+      const std::int64_t i = s.free_index[std::size_t(row)], j = s.free_index[std::size_t(col)];
+      if (i < 0) return;
+      if (j >= 0) free_free.emplace_back(int(i), int(j), value);
+      else free_fixed.emplace_back(int(i), int(-j - 2), value);
+    };
+    for (Eigen::Index col = 0; col < shared.outerSize(); ++col)
+      for (Sparse::InnerIterator it(shared, col); it; ++it) split(it.row(), col, it.value());
+    for (const auto& e : entries) split(e.row(), e.col(), e.value());
+    Sparse A(int(s.free_vertices.size()), int(s.free_vertices.size()));
+    A.setFromTriplets(free_free.begin(), free_free.end());
+    s.free_fixed.resize(int(s.free_vertices.size()), int(s.fixed_vertices.size()));
+    s.free_fixed.setFromTriplets(free_fixed.begin(), free_fixed.end());
+    s.factor = std::make_unique<Factorization>();
+    const auto tf = std::chrono::steady_clock::now();
+    s.factor->compute(A);
+    factor_seconds += seconds_since(tf);
+    if (s.factor->info() != Eigen::Success)
+      throw Resizing_failure("the resizing system could not be factorised (not positive definite)");
+  }
+}
+
+Eigen::VectorXd Resizing_solver::Impl::content_rhs(
+    int c, const std::vector<Eigen::Matrix3d>& targets) const {
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(Eigen::Index(mesh.points.size()));
+  if (targets.empty()) return r;
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    const Eigen::Vector3d target_row = targets[t].row(c).transpose();
+    for (int k = 0; k < 4; ++k)
+      r(Eigen::Index(mesh.tets[t][k])) += content_weight[t] * gradients[t].grad[k].dot(target_row);
+  }
+  return r;
+}
+
+void Resizing_solver::Impl::global_step(const Vec3& scale, const std::vector<double>& values,
+                                        const std::vector<Eigen::Matrix3d>& targets,
+                                        std::vector<Vec3>& x) const {
+  const Axis_box target_box = mesh.box.scaled(scale);
+  for (int c = 0; c < 3; ++c) {
+    const Axis_system& s = axis[c];
+    Eigen::VectorXd full = content_rhs(c, targets);
+    for (std::size_t k = 0; k < constraints.size(); ++k)
+      if (constraints[k].axis == c)
+        for (int i = 0; i < 4; ++i)
+          full(Eigen::Index(constraints[k].vertices[i])) +=
+              constraints[k].weight * constraint_scale * constraints[k].weights[i] * values[k];
+    Eigen::VectorXd fixed(Eigen::Index(s.fixed_vertices.size()));
+    for (std::size_t f = 0; f < s.fixed_vertices.size(); ++f)
+      fixed(Eigen::Index(f)) = mesh.on_min_face(s.fixed_vertices[f], c) ? target_box.min[c]
+                                                                         : target_box.max[c];
+    Eigen::VectorXd rhs(Eigen::Index(s.free_vertices.size()));
+    for (std::size_t i = 0; i < s.free_vertices.size(); ++i)
+      rhs(Eigen::Index(i)) = full(Eigen::Index(s.free_vertices[i]));
+    rhs -= s.free_fixed * fixed;
+    const Eigen::VectorXd solution = s.factor->solve(rhs);
+    for (std::size_t i = 0; i < s.free_vertices.size(); ++i)
+      x[s.free_vertices[i]][c] = solution(Eigen::Index(i));
+    for (std::size_t f = 0; f < s.fixed_vertices.size(); ++f)
+      x[s.fixed_vertices[f]][c] = fixed(Eigen::Index(f));
+  }
+}
+
+Resizing_solver::Resizing_solver(const Protective_mesh& mesh, const std::vector<double>& importance,
+                                 double contrast, std::vector<Point_constraint> constraints,
+                                 const Solver_options& options)
+    : m_impl(std::make_unique<Impl>()) {
+  if (importance.size() != mesh.points.size())
+    throw std::invalid_argument("Resizing_solver: one importance value per mesh vertex expected");
+  if (!(contrast >= 1)) throw Input_error("contrast must be at least 1");
+  if (options.steps < 1 || options.iterations < 1)
+    throw Input_error("steps and iterations must be at least 1");
+  m_impl->mesh = mesh;
+  m_impl->options = options;
+  m_impl->constraints = std::move(constraints);
+  m_impl->build(importance, contrast);
+}
+
+Resizing_solver::~Resizing_solver() = default;
+Resizing_solver::Resizing_solver(Resizing_solver&&) noexcept = default;
+Resizing_solver& Resizing_solver::operator=(Resizing_solver&&) noexcept = default;
+
+double Resizing_solver::factor_seconds() const { return m_impl->factor_seconds; }
+
+const char* Resizing_solver::factorization_name() {
+#ifdef CAR3_HAS_CHOLMOD
+  return "CHOLMOD supernodal LLT";
+#else
+  return "Eigen SimplicialLDLT";
+#endif
+}
+
+Solve_result Resizing_solver::solve(const Vec3& scale,
+                                    const std::vector<double>& constraint_values) const {
+  const Impl& m = *m_impl;
+  if (constraint_values.size() != m.constraints.size())
+    throw std::invalid_argument("Resizing_solver::solve: one value per constraint expected");
+  const auto t0 = std::chrono::steady_clock::now();
+  Solve_result result;
+  std::vector<Vec3>& x = result.positions;
+  x = m.mesh.points;
+  const double smallest_scale = 1e-2 * std::min({scale[0], scale[1], scale[2]});
+
+  if (m.options.energy == Energy::paper) {
+    m.global_step(scale, constraint_values, {}, x);
+  } else {
+    std::vector<Eigen::Matrix3d> targets(m.mesh.tets.size());
+    for (int step = 1; step <= m.options.steps; ++step) {
+      const double f = double(step) / m.options.steps;
+      const Vec3 s{1 + f * (scale[0] - 1), 1 + f * (scale[1] - 1), 1 + f * (scale[2] - 1)};
+      std::vector<double> values(constraint_values.size());
+      for (std::size_t k = 0; k < values.size(); ++k) {
+        // constraint values ramp from their rest value with the box
+        const auto& c = m.constraints[k];
+        double rest = 0;
+        for (int i = 0; i < 4; ++i) rest += c.weights[i] * m.mesh.points[c.vertices[i]][c.axis];
+        values[k] = rest + f * (constraint_values[k] - rest);
+      }
+      for (int it = 0; it < m.options.iterations; ++it) {
+        if (step == 1 && it == 0)
+          // First guess: every tetrahedron scaled uniformly by the smallest
+          // factor, the largest similarity that fits the target in every axis
+          // (exact for a uniform target).
+          std::fill(targets.begin(), targets.end(),
+                    std::min({s[0], s[1], s[2]}) * Eigen::Matrix3d::Identity());
+        else
+          tbb::parallel_for(std::size_t(0), m.mesh.tets.size(), [&](std::size_t t) {
+            targets[t] = closest_similarity(deformation_gradient(m.gradients[t], m.mesh.tets[t], x),
+                                            m.options.rotations, smallest_scale);
+          });
+        m.global_step(s, values, targets, x);
+      }
+    }
+  }
+  result.solve_seconds = seconds_since(t0);
+  const std::vector<double> dets = deformation_determinants(m.mesh, x);
+  result.min_det_J = dets.empty() ? 0 : *std::min_element(dets.begin(), dets.end());
+  result.inverted_tets = std::size_t(std::count_if(dets.begin(), dets.end(),
+                                                   [](double d) { return d <= 0; }));
+  return result;
+}
+
+std::vector<double> deformation_determinants(const Protective_mesh& mesh,
+                                             const std::vector<Vec3>& positions) {
+  std::vector<double> dets(mesh.tets.size());
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    const auto& q = mesh.tets[t];
+    const double rest = signed_volume(mesh.points[q[0]], mesh.points[q[1]], mesh.points[q[2]],
+                                      mesh.points[q[3]]);
+    dets[t] = signed_volume(positions[q[0]], positions[q[1]], positions[q[2]], positions[q[3]]) /
+              rest;
+  }
+  return dets;
+}
+
+}  // namespace Content_aware_resizing_3
+}  // namespace CGAL

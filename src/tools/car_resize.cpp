@@ -1,0 +1,184 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// car_resize: content-aware resizing of a model file. Exit 0 on success, 2 for
+// bad usage or input, 1 when no valid result could be made.
+#include "cli_options.h"
+#include "report.h"
+
+#include <CGAL/Content_aware_resizing_3/model_io.h>
+#include <CGAL/Content_aware_resizing_3/model_resizer.h>
+#include <CGAL/Content_aware_resizing_3/quality.h>
+
+#include <tbb/global_control.h>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+namespace CAR = CGAL::Content_aware_resizing_3;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+bool same_file(const std::string& a, const std::string& b) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
+  return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
+}
+
+// The report's quality block: the result and the naive scaling, measured alike.
+CAR::cli::Json quality_report(const CAR::Polygon_soup& input, const std::vector<CAR::Vec3>& result,
+                              const std::vector<double>& importance, const CAR::Vec3& scale,
+                              const CAR::Axis_box& target, const CAR::Resizing_result& r) {
+  const auto faces = CAR::triangulate_polygons(input);
+  const auto naive = CAR::naive_scaling(input.points, scale);
+  std::vector<bool> important(faces.triangles.size()), other(faces.triangles.size());
+  for (std::size_t t = 0; t < faces.triangles.size(); ++t) {
+    const auto& f = faces.triangles[t];
+    important[t] = importance[f[0]] + importance[f[1]] + importance[f[2]] >= 1.5;
+    other[t] = !important[t];
+  }
+  const auto ours = CAR::face_anisotropy(input.points, result, faces.triangles);
+  const auto theirs = CAR::face_anisotropy(input.points, naive, faces.triangles);
+  auto summary = [&](const std::vector<double>& a, const std::vector<bool>& s) {
+    return CAR::summarize_anisotropy(input.points, faces.triangles, a, s);
+  };
+  const auto imp = summary(ours, important), imp_naive = summary(theirs, important);
+  const auto rest = summary(ours, other), rest_naive = summary(theirs, other);
+  return CAR::cli::Json::object()
+      .set("min_det_J", r.mesh.min_det_J)
+      .set("inverted_tets", r.mesh.inverted_tets)
+      .set("flipped_faces", CAR::flipped_faces(naive, result, faces.triangles))
+      .set("bbox_error", CAR::extent_error(result, target))
+      .set("important_faces", imp.triangles)
+      .set("important_anisotropy_mean", imp.mean)
+      .set("important_anisotropy_max", imp.max)
+      .set("naive_important_anisotropy_mean", imp_naive.mean)
+      .set("naive_important_anisotropy_max", imp_naive.max)
+      .set("other_anisotropy_mean", rest.mean)
+      .set("naive_other_anisotropy_mean", rest_naive.mean)
+      .set("retries", r.retries_used);
+}
+
+int run(const CAR::cli::Options& o) {
+  const auto start = Clock::now();
+  auto log = [&](const std::string& stage) {
+    if (!o.quiet) std::cerr << "car_resize: " << stage << " (" << seconds_since(start) << " s)\n";
+  };
+  std::unique_ptr<tbb::global_control> threads;
+  if (o.threads > 0)
+    threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                    std::size_t(o.threads));
+  if (same_file(o.input, o.output))
+    throw CAR::Input_error(o.output + ": the output would overwrite the input");
+  if (!CAR::is_supported_model_path(o.output))
+    throw CAR::Input_error(o.output + ": unknown output format (use .off, .obj, .ply or .stl)");
+  {
+    std::error_code ec;
+    const std::filesystem::path out(o.output);
+    if (out.has_parent_path() && !std::filesystem::is_directory(out.parent_path(), ec))
+      throw CAR::Input_error(o.output + ": output folder does not exist");
+  }
+
+  log("reading " + o.input);
+  auto t0 = Clock::now();
+  const CAR::Polygon_soup soup = CAR::read_model(o.input);
+  const double read_seconds = seconds_since(t0);
+
+  t0 = Clock::now();
+  std::size_t components = 0;
+  const auto component = CAR::connected_components(soup, &components);
+  std::vector<double> importance(soup.points.size(), 0.0);
+  for (const auto& spec : o.important)
+    for (std::size_t v : CAR::cli::select_region(spec, soup, component, components)) importance[v] = 1;
+  const double importance_seconds = seconds_since(t0);
+  if (o.important.empty() && !o.quiet)
+    std::cerr << "car_resize: no --important region: every part is treated alike\n";
+
+  CAR::Resizing_options options = o.resizing;
+  options.log = log;
+  const auto faces = CAR::triangulate_polygons(soup);
+  const CAR::Model_resizer resizer(soup.points, faces.triangles, importance, options);
+  const CAR::Resizing_result result = resizer.resize(o.scale);
+
+  CAR::Polygon_soup output{result.points, soup.polygons};
+  log("writing " + o.output);
+  t0 = Clock::now();
+  CAR::write_model(o.output, output);
+  const double write_seconds = seconds_since(t0);
+
+  if (!o.report_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.report_dir, ec);
+    const auto& pm = resizer.protective_mesh();
+    const auto& tm = resizer.timings();
+    using CAR::cli::Json;
+    Json report = Json::object();
+    report.set("input", Json::object()
+                            .set("file", o.input)
+                            .set("vertices", soup.points.size())
+                            .set("faces", soup.polygons.size())
+                            .set("components", components));
+    report.set("scale", o.scale);
+    report.set("protective_mesh", Json::object()
+                                      .set("vertices", pm.points.size())
+                                      .set("tets", pm.tets.size())
+                                      .set("min_dihedral_deg", pm.min_dihedral_deg)
+                                      .set("margin", options.protective_mesh.margin));
+    report.set("solver", Json::object()
+                             .set("energy", options.solver.energy == CAR::Energy::paper ? "paper" : "similarity")
+                             .set("factorization", CAR::Resizing_solver::factorization_name())
+                             .set("contrast", options.contrast)
+                             .set("smoothness", options.solver.smoothness)
+                             .set("steps", options.solver.steps)
+                             .set("iterations", options.solver.iterations));
+    report.set("timings_s", Json::object()
+                                .set("read", read_seconds)
+                                .set("importance", importance_seconds + tm.importance)
+                                .set("tetmesh", tm.tetmesh)
+                                .set("embed", tm.embed)
+                                .set("factor", tm.factor)
+                                .set("solve", result.mesh.solve_seconds)
+                                .set("interpolate", result.interpolate_seconds)
+                                .set("write", write_seconds)
+                                .set("total", seconds_since(start)));
+    report.set("quality", quality_report(soup, result.points, importance, o.scale,
+                                         resizer.model_box().scaled(o.scale), result));
+    CAR::cli::write_text_file((std::filesystem::path(o.report_dir) / "report.json").string(),
+                              report.dump() + "\n");
+  }
+  log("done");
+  return EXIT_SUCCESS;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    const CAR::cli::Options options = CAR::cli::parse_command_line(argc, argv);
+    if (options.help) {
+      std::cout << CAR::cli::usage();
+      return EXIT_SUCCESS;
+    }
+    return run(options);
+  } catch (const CAR::Input_error& e) {
+    std::cerr << "car_resize: error: " << e.what() << "\n";
+    return 2;
+  } catch (const CAR::Resizing_failure& e) {
+    std::cerr << "car_resize: failed: " << e.what() << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "car_resize: failed: out of memory\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "car_resize: failed: " << e.what() << "\n";
+    return 1;
+  }
+}

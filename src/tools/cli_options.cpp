@@ -1,0 +1,223 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "cli_options.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace CGAL {
+namespace Content_aware_resizing_3 {
+namespace cli {
+namespace {
+
+double parse_number(const std::string& text, const std::string& what) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double value = std::strtod(begin, &end);
+  if (text.empty() || end != begin + text.size() || errno == ERANGE || !std::isfinite(value))
+    throw Input_error(what + ": '" + text + "' is not a finite number");
+  return value;
+}
+
+std::vector<double> parse_numbers(const std::string& list, std::size_t count,
+                                  const std::string& what) {
+  std::vector<double> values;
+  std::stringstream stream(list);
+  std::string item;
+  while (std::getline(stream, item, ',')) values.push_back(parse_number(item, what));
+  if (values.size() != count || (!list.empty() && list.back() == ','))
+    throw Input_error(what + ": expected " + std::to_string(count) + " comma-separated numbers");
+  return values;
+}
+
+long parse_integer(const std::string& text, const std::string& what, long low, long high) {
+  const double v = parse_number(text, what);
+  if (v != std::floor(v) || v < double(low) || v > double(high))
+    throw Input_error(what + ": '" + text + "' must be an integer in [" + std::to_string(low) +
+                      ", " + std::to_string(high) + "]");
+  return long(v);
+}
+
+}  // namespace
+
+Region_spec parse_region_spec(const std::string& text) {
+  const std::string what = "--important " + text;
+  const auto colon = text.find(':');
+  if (colon == std::string::npos)
+    throw Input_error(what + ": expected box:, sphere:, ids: or component:");
+  const std::string kind = text.substr(0, colon), rest = text.substr(colon + 1);
+  Region_spec spec;
+  spec.text = text;
+  if (kind == "box") {
+    spec.kind = Region_spec::Kind::box;
+    spec.numbers = parse_numbers(rest, 6, what);
+    for (int a = 0; a < 3; ++a)
+      if (!(spec.numbers[a] <= spec.numbers[a + 3]))
+        throw Input_error(what + ": the first corner must be below the second on every axis");
+  } else if (kind == "sphere") {
+    spec.kind = Region_spec::Kind::sphere;
+    spec.numbers = parse_numbers(rest, 4, what);
+    if (!(spec.numbers[3] > 0)) throw Input_error(what + ": the radius must be positive");
+  } else if (kind == "ids") {
+    spec.kind = Region_spec::Kind::ids;
+    if (rest.empty()) throw Input_error(what + ": missing file name");
+    spec.file = rest;
+  } else if (kind == "component") {
+    spec.kind = Region_spec::Kind::component;
+    spec.numbers = {double(parse_integer(rest, what, 0, 1L << 40))};
+  } else {
+    throw Input_error(what + ": unknown region kind '" + kind +
+                      "' (expected box, sphere, ids or component)");
+  }
+  return spec;
+}
+
+std::vector<std::size_t> select_region(const Region_spec& spec, const Polygon_soup& soup,
+                                       const std::vector<std::size_t>& component,
+                                       std::size_t number_of_components) {
+  const std::string what = "--important " + spec.text;
+  std::vector<std::size_t> selected;
+  const auto& n = spec.numbers;
+  switch (spec.kind) {
+    case Region_spec::Kind::box:
+      for (std::size_t i = 0; i < soup.points.size(); ++i) {
+        const Vec3& p = soup.points[i];
+        if (p[0] >= n[0] && p[0] <= n[3] && p[1] >= n[1] && p[1] <= n[4] && p[2] >= n[2] &&
+            p[2] <= n[5])
+          selected.push_back(i);
+      }
+      break;
+    case Region_spec::Kind::sphere:
+      for (std::size_t i = 0; i < soup.points.size(); ++i) {
+        const Vec3& p = soup.points[i];
+        if (std::hypot(p[0] - n[0], p[1] - n[1], p[2] - n[2]) <= n[3]) selected.push_back(i);
+      }
+      break;
+    case Region_spec::Kind::ids: {
+      std::ifstream in(spec.file);
+      if (!in) throw Input_error(what + ": cannot read " + spec.file);
+      std::string token;
+      std::vector<bool> seen(soup.points.size(), false);
+      while (in >> token) {
+        const long id = parse_integer(token, what, 0, 1L << 40);
+        if (std::size_t(id) >= soup.points.size())
+          throw Input_error(what + ": vertex id " + token + " out of range (the model has " +
+                            std::to_string(soup.points.size()) + " vertices)");
+        if (!seen[std::size_t(id)]) selected.push_back(std::size_t(id));
+        seen[std::size_t(id)] = true;
+      }
+      break;
+    }
+    case Region_spec::Kind::component: {
+      const std::size_t k = std::size_t(n[0]);
+      if (k >= number_of_components)
+        throw Input_error(what + ": the model has " + std::to_string(number_of_components) +
+                          " components (0-based)");
+      for (std::size_t i = 0; i < soup.points.size(); ++i)
+        if (component[i] == k) selected.push_back(i);
+      break;
+    }
+  }
+  if (selected.empty()) throw Input_error(what + ": selects no vertex");
+  return selected;
+}
+
+Options parse_command_line(int argc, const char* const* argv) {
+  Options o;
+  bool have_scale = false;
+  auto value = [&](int& i, const std::string& flag) -> std::string {
+    if (i + 1 >= argc) throw Input_error(flag + ": missing value");
+    return argv[++i];
+  };
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "-h" || arg == "--help") {
+      o.help = true;
+      return o;
+    } else if (arg == "-o" || arg == "--output") {
+      o.output = value(i, arg);
+    } else if (arg == "--scale") {
+      for (int a = 0; a < 3; ++a) o.scale[a] = parse_number(value(i, arg), "--scale");
+      have_scale = true;
+    } else if (arg == "--important") {
+      o.important.push_back(parse_region_spec(value(i, arg)));
+    } else if (arg == "--contrast") {
+      o.resizing.contrast = parse_number(value(i, arg), arg);
+      if (!(o.resizing.contrast >= 1) || o.resizing.contrast > 1e6)
+        throw Input_error("--contrast: must lie in [1, 1e6]");
+    } else if (arg == "--tets") {
+      o.resizing.protective_mesh.target_tets = std::size_t(parse_integer(value(i, arg), arg, 100, 5000000));
+    } else if (arg == "--margin") {
+      o.resizing.protective_mesh.margin = parse_number(value(i, arg), arg);
+      if (!(o.resizing.protective_mesh.margin > 0) || o.resizing.protective_mesh.margin > 10)
+        throw Input_error("--margin: must lie in (0, 10] (fraction of the bounding-box diagonal)");
+    } else if (arg == "--steps") {
+      o.resizing.solver.steps = int(parse_integer(value(i, arg), arg, 1, 1000));
+    } else if (arg == "--energy") {
+      const std::string e = value(i, arg);
+      if (e == "similarity") o.resizing.solver.energy = Energy::similarity;
+      else if (e == "paper") o.resizing.solver.energy = Energy::paper;
+      else throw Input_error("--energy: '" + e + "' (expected similarity or paper)");
+    } else if (arg == "--report") {
+      o.report_dir = value(i, arg);
+    } else if (arg == "--threads") {
+      o.threads = int(parse_integer(value(i, arg), arg, 1, 1024));
+    } else if (arg == "--quiet" || arg == "-q") {
+      o.quiet = true;
+    } else if (!arg.empty() && arg[0] == '-') {
+      throw Input_error("unknown option " + arg + " (see --help)");
+    } else if (o.input.empty()) {
+      o.input = arg;
+    } else {
+      throw Input_error("unexpected argument '" + arg + "' (one input file)");
+    }
+  }
+  if (o.input.empty()) throw Input_error("missing INPUT (see --help)");
+  if (o.output.empty()) throw Input_error("missing -o OUTPUT");
+  if (!have_scale) throw Input_error("missing --scale SX SY SZ");
+  validate_scale(o.scale);
+  return o;
+}
+
+const char* usage() {
+  return R"(usage: car_resize INPUT -o OUTPUT --scale SX SY SZ [options]
+
+Content-aware resizing: INPUT (.off .obj .ply .stl, any polygon soup) is
+resized by SX, SY, SZ along x, y, z; important regions keep their shape
+while unimportant space absorbs the stretch. OUTPUT has the input's
+vertices (same order, moved) and faces, in the format of its extension.
+
+options:
+  --important SPEC   mark a region as important (repeatable); SPEC is
+                       box:x0,y0,z0,x1,y1,z1   vertices inside the box
+                       sphere:cx,cy,cz,r       vertices inside the ball
+                       ids:FILE                0-based vertex ids, one per line
+                       component:K             K-th connected component by
+                                               decreasing vertex count (0-based)
+  --contrast R       importance ratio of marked to unmarked regions (1000)
+  --tets N           tetrahedra in the protective mesh (30000)
+  --margin F         space around the model, fraction of its diagonal (0.1)
+  --steps K          progressive steps from scale 1 to the target (1)
+  --energy E         similarity (default) or paper (the paper's literal
+                     energy, which reproduces naive scaling)
+  --report DIR       write DIR/report.json (sizes, timings, quality)
+  --threads N        worker threads (default: all cores)
+  --quiet            no progress on stderr
+  -h, --help         this text
+
+exit status: 0 success, 2 bad usage or input, 1 no valid result (e.g. a
+fold-over that survived every retry).
+
+example:
+  car_resize data/barbell.off -o barbell_wide.off --scale 1.5 1 1 \
+      --important component:1 --important component:2 --report report
+)";
+}
+
+}  // namespace cli
+}  // namespace Content_aware_resizing_3
+}  // namespace CGAL

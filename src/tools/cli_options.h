@@ -1,0 +1,56 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Command line of car_resize: parsing and region selection. Every problem
+// is an Input_error with a one-line message (exit code 2).
+
+#ifndef CAR3_TOOLS_CLI_OPTIONS_H
+#define CAR3_TOOLS_CLI_OPTIONS_H
+
+#include <CGAL/Content_aware_resizing_3/model_resizer.h>
+#include <CGAL/Content_aware_resizing_3/types.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Content_aware_resizing_3 {
+namespace cli {
+
+/// One `--important SPEC`: box:x0,y0,z0,x1,y1,z1 | sphere:cx,cy,cz,r |
+/// ids:FILE | component:K
+struct Region_spec {
+  enum class Kind { box, sphere, ids, component } kind;
+  std::string text;            ///< as given, for messages
+  std::vector<double> numbers;  ///< box corners, sphere centre and radius, or K
+  std::string file;             ///< for ids
+};
+
+Region_spec parse_region_spec(const std::string& text);
+
+/// vertices selected by `spec`; throws Input_error if none is
+std::vector<std::size_t> select_region(const Region_spec& spec, const Polygon_soup& soup,
+                                       const std::vector<std::size_t>& component,
+                                       std::size_t number_of_components);
+
+struct Options {
+  std::string input, output, report_dir;
+  Vec3 scale{{1, 1, 1}};
+  std::vector<Region_spec> important;
+  Resizing_options resizing;
+  int threads = 0;  ///< 0: all cores
+  bool quiet = false;
+  bool help = false;
+};
+
+/// parses argv; throws Input_error for bad usage
+Options parse_command_line(int argc, const char* const* argv);
+
+const char* usage();
+
+}  // namespace cli
+}  // namespace Content_aware_resizing_3
+}  // namespace CGAL
+
+#endif

@@ -1,0 +1,49 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// report.json of car_resize: a small JSON writer and the report's content.
+
+#ifndef CAR3_TOOLS_REPORT_H
+#define CAR3_TOOLS_REPORT_H
+
+#include <CGAL/Content_aware_resizing_3/types.h>
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Content_aware_resizing_3 {
+namespace cli {
+
+/// A JSON value built in code order: numbers, strings, arrays, objects.
+class Json {
+ public:
+  Json() = default;
+  Json(double v);
+  Json(std::size_t v) : Json(double(v)) {}
+  Json(int v) : Json(double(v)) {}
+  Json(const std::string& s);
+  Json(const char* s) : Json(std::string(s)) {}
+  Json(const Vec3& v);
+  static Json object();
+  /// adds (or replaces) a member; keeps insertion order
+  Json& set(const std::string& key, Json value);
+  std::string dump(int indent = 0) const;
+
+ private:
+  enum class Kind { null, literal, array, object } m_kind = Kind::null;
+  std::string m_literal;  // number or quoted string
+  std::vector<Json> m_items;
+  std::vector<std::string> m_keys;
+};
+
+/// writes `text` to `path` atomically (temporary file, then rename);
+/// throws Input_error if it cannot
+void write_text_file(const std::string& path, const std::string& text);
+
+}  // namespace cli
+}  // namespace Content_aware_resizing_3
+}  // namespace CGAL
+
+#endif

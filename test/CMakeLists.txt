@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(car_tests
+  test_geometry.cpp
+  test_scene_generator.cpp
+  test_mean_value_coordinates_3.cpp
+  test_protective_mesh.cpp
+  test_resizing.cpp)
+target_link_libraries(car_tests PRIVATE content_aware_resizing_3 GTest::gtest_main)
+target_compile_definitions(car_tests PRIVATE
+  CAR3_CGAL_DATA_ARCHIVE="${CAR3_CGAL_DATA_ARCHIVE}"
+  CAR3_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+gtest_discover_tests(car_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The command-line contract, exercised through the real executables.
+add_test(NAME cli_contract
+  COMMAND ${CMAKE_COMMAND} -E env
+    CAR_RESIZE=$<TARGET_FILE:car_resize> CAR_SCENE=$<TARGET_FILE:car_scene>
+    CGAL_DATA_ARCHIVE=${CAR3_CGAL_DATA_ARCHIVE}
+    bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract.sh ${CMAKE_CURRENT_BINARY_DIR}/cli)
+set_tests_properties(cli_contract PROPERTIES TIMEOUT 900)

@@ -1,0 +1,92 @@
+#!/usr/bin/env bash
+# The command-line contract of car_resize, through the real executable:
+# a successful run with its report, and every bad input exiting 2 with a
+# one-line message, no output written and the input unchanged.
+set -u
+work=${1:?usage: cli_contract.sh WORKDIR}
+rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
+failures=0
+pass=0
+check() {  # check NAME CONDITION...
+  local name=$1; shift
+  if "$@"; then pass=$((pass + 1)); else echo "FAIL: $name"; failures=$((failures + 1)); fi
+}
+
+"$CAR_SCENE" barbell barbell.off >/dev/null || exit 1
+cp barbell.off barbell.orig
+spheres=(--important sphere:-1,0,0.45,0.36 --important sphere:1,0,0.45,0.36)
+
+# --- success: output, report, same faces, moved vertices
+"$CAR_RESIZE" barbell.off -o wide.ply --scale 1.5 1 1 "${spheres[@]}" --tets 15000 --report rep --quiet 2>err.txt
+rc=$?
+check "success exit code ($rc): $(cat err.txt)" test $rc -eq 0
+check "quiet prints nothing" test ! -s err.txt
+check "output written" test -s wide.ply
+check "report written" test -s rep/report.json
+for key in '"input"' '"vertices"' '"faces"' '"components": 4' '"protective_mesh"' '"tets"' \
+           '"min_dihedral_deg"' '"timings_s"' '"read"' '"importance"' '"tetmesh"' '"embed"' \
+           '"factor"' '"solve"' '"interpolate"' '"write"' '"total"' '"quality"' '"min_det_J"' \
+           '"inverted_tets": 0' '"bbox_error"' '"important_anisotropy_mean"' \
+           '"important_anisotropy_max"' '"naive_important_anisotropy_mean"'; do
+  check "report has $key" grep -q "$key" rep/report.json
+done
+check "input unchanged" cmp -s barbell.off barbell.orig
+"$CAR_RESIZE" barbell.off -o paper.off --scale 1.5 1 1 --energy paper --tets 5000 --quiet
+check "paper energy runs" test $? -eq 0
+check "same number of vertex lines" test "$(head -2 paper.off | tail -1)" = "$(head -2 barbell.off | tail -1)"
+check "faces kept exactly" cmp -s <(tail -n 6896 paper.off) <(tail -n 6896 barbell.off)
+"$CAR_RESIZE" --help >help.txt
+check "help" grep -q "usage: car_resize" help.txt
+
+# --- bad input: exit 2, one line on stderr, no output file
+printf 'OFF\n3 1 0\n0 0 0\n1 0 nan\n0 1 0\n3 0 1 2\n' > nan.off
+: > empty.off
+head -c 2000 /dev/urandom > junk.off
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n' > badindex.off
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n' > degenerate.off
+printf '5\n99999\n' > ids_out_of_range.txt
+bad() {  # bad NAME ARGS...
+  local name=$1; shift
+  rm -f out.off
+  "$CAR_RESIZE" "$@" --quiet >/dev/null 2>err.txt
+  local rc=$?
+  check "$name: exit 2 (got $rc)" test $rc -eq 2
+  check "$name: one line" test "$(wc -l <err.txt)" -eq 1
+  check "$name: says error" grep -q "error" err.txt
+  check "$name: no output" test ! -e out.off
+  check "$name: no stray temporary" test -z "$(ls -A | grep '^\.tmp-' || true)"
+}
+bad "missing file"      missing.off -o out.off --scale 1 1 1
+bad "empty mesh"        empty.off -o out.off --scale 1 1 1
+bad "garbage mesh"      junk.off -o out.off --scale 1 1 1
+bad "nan coordinate"    nan.off -o out.off --scale 1 1 1
+bad "index out of range" badindex.off -o out.off --scale 1 1 1
+bad "all degenerate"    degenerate.off -o out.off --scale 1 1 1
+bad "scale zero"        barbell.off -o out.off --scale 0 1 1
+bad "scale negative"    barbell.off -o out.off --scale 1 -2 1
+bad "scale nan"         barbell.off -o out.off --scale 1 1 nan
+bad "scale inf"         barbell.off -o out.off --scale inf 1 1
+bad "scale missing"     barbell.off -o out.off --scale 1 1
+bad "no output"         barbell.off --scale 1 1 1
+bad "unknown option"    barbell.off -o out.off --scale 1 1 1 --frobnicate
+bad "malformed spec"    barbell.off -o out.off --scale 1 1 1 --important sphere:1,2
+bad "unknown spec"      barbell.off -o out.off --scale 1 1 1 --important cube:1,2,3
+bad "spec not numbers"  barbell.off -o out.off --scale 1 1 1 --important box:a,b,c,d,e,f
+bad "empty region"      barbell.off -o out.off --scale 1 1 1 --important sphere:50,50,50,1
+bad "component range"   barbell.off -o out.off --scale 1 1 1 --important component:9
+bad "ids out of range"  barbell.off -o out.off --scale 1 1 1 --important ids:ids_out_of_range.txt
+bad "ids missing file"  barbell.off -o out.off --scale 1 1 1 --important ids:nothere.txt
+bad "bad contrast"      barbell.off -o out.off --scale 1 1 1 --contrast 0.5
+bad "bad tets"          barbell.off -o out.off --scale 1 1 1 --tets 12.5
+bad "bad energy"        barbell.off -o out.off --scale 1 1 1 --energy magic
+bad "unknown out ext"   barbell.off -o out.xyz --scale 1 1 1
+bad "missing out dir"   barbell.off -o nodir/out.off --scale 1 1 1
+rm -f out.off
+"$CAR_RESIZE" nan.off -o out.off --scale 1 1 1 2>err.txt
+check "without --quiet the error is the last line" grep -q "error" <(tail -1 err.txt)
+"$CAR_RESIZE" barbell.off -o barbell.off --scale 1.2 1 1 --quiet 2>err.txt
+check "output equal to input refused" test $? -eq 2
+check "input survives refusal" cmp -s barbell.off barbell.orig
+
+echo "$pass passed, $failures failed"
+test $failures -eq 0

@@ -1,0 +1,122 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Content_aware_resizing_3/model_io.h>
+#include <CGAL/Content_aware_resizing_3/quality.h>
+#include <CGAL/Content_aware_resizing_3/scene_generator.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+namespace CAR = CGAL::Content_aware_resizing_3;
+
+namespace {
+std::string temporary_path(const std::string& name) {
+  std::filesystem::create_directories(CAR3_TEST_TMP_DIR);
+  return std::string(CAR3_TEST_TMP_DIR) + "/" + name;
+}
+}  // namespace
+
+TEST(Geometry, ComponentsAreNumberedByDecreasingSize) {
+  CAR::Polygon_soup soup = CAR::make_box({{0, 0, 0}, {1, 1, 1}});        // 8 vertices
+  CAR::append(soup, CAR::make_icosphere({5, 0, 0}, 1, 1));               // 42 vertices
+  std::size_t count = 0;
+  const auto component = CAR::connected_components(soup, &count);
+  EXPECT_EQ(count, 2u);
+  EXPECT_EQ(component[0], 1u);   // the box is the smaller
+  EXPECT_EQ(component[8], 0u);
+}
+
+TEST(Geometry, BoxScalingKeepsTheCentre) {
+  const CAR::Axis_box b{{0, 0, 0}, {2, 4, 6}};
+  const CAR::Axis_box s = b.scaled({1.5, 1, 0.5});
+  EXPECT_DOUBLE_EQ(s.extent(0), 3);
+  EXPECT_DOUBLE_EQ(s.extent(2), 3);
+  EXPECT_DOUBLE_EQ(s.center(1), 2);
+  const CAR::Axis_box e = b.enlarged(0.1);
+  EXPECT_NEAR(e.extent(0), 2 + 0.2 * b.diagonal(), 1e-12);
+}
+
+TEST(ModelIo, EveryFormatRoundTripsVerticesAndFacesExactly) {
+  const CAR::Scene scene = CAR::make_table_with_vase();
+  for (const std::string ext : {".off", ".obj", ".ply", ".stl"}) {
+    const std::string path = temporary_path("roundtrip" + ext);
+    CAR::write_model(path, scene.soup);
+    const CAR::Polygon_soup back = CAR::read_model(path);
+    if (ext == ".stl") {  // STL stores no shared vertices: faces come back as coordinates
+      EXPECT_EQ(back.polygons.size(), scene.soup.polygons.size()) << ext;
+      continue;
+    }
+    ASSERT_EQ(back.points.size(), scene.soup.points.size()) << ext;
+    EXPECT_EQ(back.polygons, scene.soup.polygons) << ext;
+    for (std::size_t i = 0; i < back.points.size(); ++i)
+      for (int a = 0; a < 3; ++a) EXPECT_EQ(back.points[i][a], scene.soup.points[i][a]) << ext;
+  }
+}
+
+TEST(ModelIo, BadFilesAreInputErrors) {
+  EXPECT_THROW(CAR::read_model(temporary_path("missing.off")), CAR::Input_error);
+  EXPECT_THROW(CAR::read_model(temporary_path("model.xyz")), CAR::Input_error);
+  const std::string empty = temporary_path("empty.off");
+  std::ofstream(empty).close();
+  EXPECT_THROW(CAR::read_model(empty), CAR::Input_error);
+  const std::string nan = temporary_path("nan.off");
+  std::ofstream(nan) << "OFF\n3 1 0\n0 0 0\n1 0 nan\n0 1 0\n3 0 1 2\n";
+  EXPECT_THROW(CAR::read_model(nan), CAR::Input_error);
+  const std::string bad_index = temporary_path("bad_index.off");
+  std::ofstream(bad_index) << "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n";
+  EXPECT_THROW(CAR::read_model(bad_index), CAR::Input_error);
+  const std::string flat = temporary_path("degenerate.off");
+  std::ofstream(flat) << "OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n";
+  EXPECT_THROW(CAR::read_model(flat), CAR::Input_error);
+}
+
+TEST(ModelIo, FailedWriteLeavesNoFile) {
+  const CAR::Scene scene = CAR::make_barbell();
+  EXPECT_THROW(CAR::write_model(temporary_path("no/such/folder/out.off"), scene.soup),
+               CAR::Input_error);
+  EXPECT_THROW(CAR::write_model(temporary_path("out.xyz"), scene.soup), CAR::Input_error);
+  EXPECT_FALSE(std::filesystem::exists(temporary_path("out.xyz")));
+}
+
+TEST(Quality, AnisotropyOfKnownMaps) {
+  const CAR::Polygon_soup sphere = CAR::make_icosphere({0, 0, 0}, 1, 2);
+  const auto faces = CAR::triangulate_polygons(sphere);
+  std::vector<CAR::Vec3> similar = sphere.points;
+  for (auto& p : similar) p = {2 * p[1] + 1, -2 * p[0], 2 * p[2] - 3};  // rotation x scale + shift
+  for (double a : CAR::face_anisotropy(sphere.points, similar, faces.triangles)) EXPECT_NEAR(a, 0, 1e-12);
+  // a stretch by 2 along x: faces facing x are unaffected, faces along x get 1
+  const auto stretched = CAR::naive_scaling(sphere.points, {2, 1, 1});
+  const auto a = CAR::face_anisotropy(sphere.points, stretched, faces.triangles);
+  const auto all = std::vector<bool>(faces.triangles.size(), true);
+  const auto s = CAR::summarize_anisotropy(sphere.points, faces.triangles, a, all);
+  EXPECT_GT(s.mean, 0.3);
+  EXPECT_LE(s.max, 1 + 1e-12);
+  EXPECT_EQ(CAR::flipped_faces(stretched, stretched, faces.triangles), 0u);
+  // mirroring x turns normal n into (nx, -ny, -nz): faces with nx^2 < ny^2 + nz^2 flip
+  std::vector<CAR::Vec3> mirrored = stretched;
+  for (auto& p : mirrored) p[0] = -p[0];
+  std::size_t expected = 0;
+  for (const auto& f : faces.triangles) {
+    const auto &a = stretched[f[0]], &b = stretched[f[1]], &c = stretched[f[2]];
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    expected += n[0] * n[0] < n[1] * n[1] + n[2] * n[2];
+  }
+  EXPECT_GT(expected, 0u);
+  EXPECT_EQ(CAR::flipped_faces(stretched, mirrored, faces.triangles), expected);
+}
+
+TEST(Quality, PartShapeErrorIsZeroForSimilaritiesOnly) {
+  const CAR::Polygon_soup sphere = CAR::make_icosphere({0, 0, 0}, 1, 2);
+  std::vector<std::size_t> all(sphere.points.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  std::vector<CAR::Vec3> moved = sphere.points;
+  for (auto& p : moved) p = {3 * p[0] + 1, 3 * p[1], 3 * p[2]};
+  EXPECT_LT(CAR::part_shape_error(sphere.points, moved, all), 1e-12);
+  EXPECT_GT(CAR::part_shape_error(sphere.points, CAR::naive_scaling(sphere.points, {1.5, 1, 1}), all),
+            0.01);
+}

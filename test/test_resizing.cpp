@@ -1,0 +1,265 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The resizing against known answers: synthetic scenes whose important parts
+// are known, the literal paper energy, uniform targets, re-solves, and real
+// models from Debian's CGAL sample data.
+#include <CGAL/Content_aware_resizing_3/model_io.h>
+#include <CGAL/Content_aware_resizing_3/model_resizer.h>
+#include <CGAL/Content_aware_resizing_3/quality.h>
+#include <CGAL/Content_aware_resizing_3/resize.h>
+#include <CGAL/Content_aware_resizing_3/scene_generator.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace CAR = CGAL::Content_aware_resizing_3;
+
+namespace {
+
+struct Measured {
+  double important_mean, naive_important_mean;
+  std::size_t flipped;
+  CAR::Vec3 extent_error;
+};
+
+Measured measure(const std::vector<CAR::Vec3>& before, const std::vector<CAR::Vec3>& after,
+                 const std::vector<std::array<std::size_t, 3>>& triangles,
+                 const std::vector<double>& importance, const CAR::Vec3& scale) {
+  std::vector<bool> important(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    important[t] = importance[triangles[t][0]] > 0.5 && importance[triangles[t][1]] > 0.5 &&
+                   importance[triangles[t][2]] > 0.5;
+  const auto naive = CAR::naive_scaling(before, scale);
+  Measured m;
+  m.important_mean = CAR::summarize_anisotropy(before, triangles,
+                                               CAR::face_anisotropy(before, after, triangles),
+                                               important).mean;
+  m.naive_important_mean = CAR::summarize_anisotropy(before, triangles,
+                                                     CAR::face_anisotropy(before, naive, triangles),
+                                                     important).mean;
+  m.flipped = CAR::flipped_faces(naive, after, triangles);
+  m.extent_error = CAR::extent_error(after, CAR::bounding_box(before).scaled(scale));
+  return m;
+}
+
+// The barbell with both spheres marked, prepared once (mesh + factorisation).
+class Barbell : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    scene = new CAR::Scene(CAR::make_barbell());
+    importance = new std::vector<double>(scene->soup.points.size(), 0.0);
+    for (std::size_t v : scene->important_vertices()) (*importance)[v] = 1;
+    triangles = new std::vector<std::array<std::size_t, 3>>(
+        CAR::triangulate_polygons(scene->soup).triangles);
+    resizer = new CAR::Model_resizer(scene->soup.points, *triangles, *importance);
+  }
+  static void TearDownTestSuite() {
+    delete resizer;
+    delete triangles;
+    delete importance;
+    delete scene;
+  }
+  Measured resize_and_measure(const CAR::Vec3& scale) const {
+    const CAR::Resizing_result r = resizer->resize(scale);
+    EXPECT_EQ(r.mesh.inverted_tets, 0u);
+    EXPECT_GT(r.mesh.min_det_J, 0);
+    return measure(scene->soup.points, r.points, *triangles, *importance, scale);
+  }
+  static CAR::Scene* scene;
+  static std::vector<double>* importance;
+  static std::vector<std::array<std::size_t, 3>>* triangles;
+  static CAR::Model_resizer* resizer;
+};
+CAR::Scene* Barbell::scene = nullptr;
+std::vector<double>* Barbell::importance = nullptr;
+std::vector<std::array<std::size_t, 3>>* Barbell::triangles = nullptr;
+CAR::Model_resizer* Barbell::resizer = nullptr;
+
+}  // namespace
+
+TEST_F(Barbell, StretchAlongTheBarKeepsTheSpheresRound) {
+  const Measured m = resize_and_measure({1.5, 1, 1});
+  RecordProperty("sphere_anisotropy", std::to_string(m.important_mean));
+  RecordProperty("naive_sphere_anisotropy", std::to_string(m.naive_important_mean));
+  EXPECT_LE(m.important_mean, m.naive_important_mean / 30);
+  EXPECT_EQ(m.flipped, 0u);
+  for (int a = 0; a < 3; ++a) EXPECT_LE(m.extent_error[a], 0.01) << "axis " << a;
+}
+
+TEST_F(Barbell, StretchAcrossAndCombinedStretchAreFiveTimesBetterThanNaive) {
+  for (const CAR::Vec3 scale : {CAR::Vec3{1, 1.4, 1}, CAR::Vec3{2, 1.2, 1}}) {
+    const Measured m = resize_and_measure(scale);
+    EXPECT_LE(m.important_mean, m.naive_important_mean / 5) << scale[0] << " " << scale[1];
+    EXPECT_EQ(m.flipped, 0u);
+    for (int a = 0; a < 3; ++a) EXPECT_LE(m.extent_error[a], 0.01) << "axis " << a;
+  }
+}
+
+TEST_F(Barbell, ShrinkingWorksToo) {
+  const Measured m = resize_and_measure({0.7, 1, 1});
+  EXPECT_LE(m.important_mean, m.naive_important_mean / 5);
+  EXPECT_EQ(m.flipped, 0u);
+  for (int a = 0; a < 3; ++a) EXPECT_LE(m.extent_error[a], 0.01) << "axis " << a;
+}
+
+TEST_F(Barbell, AUniformTargetIsAUniformScaling) {
+  const CAR::Resizing_result r = resizer->resize({1.3, 1.3, 1.3});
+  const auto naive = CAR::naive_scaling(scene->soup.points, {1.3, 1.3, 1.3});
+  const double d = resizer->model_box().diagonal();
+  for (std::size_t i = 0; i < naive.size(); ++i)
+    for (int a = 0; a < 3; ++a) ASSERT_NEAR(r.points[i][a], naive[i][a], 1e-9 * d);
+}
+
+TEST_F(Barbell, AReSolveEqualsAFreshSolveOnTheSameMesh) {
+  const CAR::Vec3 target{1.5, 1, 1};
+  const CAR::Resizing_result first = resizer->resize(target);
+  resizer->resize({1, 1.4, 1});  // something else in between
+  const CAR::Resizing_result again = resizer->resize(target);
+  ASSERT_EQ(first.points.size(), again.points.size());
+  for (std::size_t i = 0; i < first.points.size(); ++i) ASSERT_EQ(first.points[i], again.points[i]);
+
+  // a solver built from scratch on the same protective mesh
+  const CAR::Protective_mesh& mesh = resizer->protective_mesh();
+  CAR::Resizing_solver fresh(mesh, resizer->mesh_importance(), CAR::Resizing_options().contrast,
+                             {}, CAR::Solver_options());
+  CAR::Resizing_solver reused(mesh, resizer->mesh_importance(), CAR::Resizing_options().contrast,
+                              {}, CAR::Solver_options());
+  reused.solve({2, 1.2, 1}, {});
+  const auto a = fresh.solve(target, {}), b = reused.solve(target, {});
+  for (std::size_t v = 0; v < mesh.points.size(); ++v) ASSERT_EQ(a.positions[v], b.positions[v]);
+}
+
+TEST_F(Barbell, BoxFaceVerticesStayOnTheTargetFacesAndSlide) {
+  const CAR::Vec3 scale{1.5, 1, 1};
+  const CAR::Resizing_result r = resizer->resize(scale);
+  const CAR::Protective_mesh& mesh = resizer->protective_mesh();
+  const CAR::Axis_box target = mesh.box.scaled(r.box_scale);
+  double slide = 0;
+  for (std::size_t v = 0; v < mesh.points.size(); ++v)
+    for (int a = 0; a < 3; ++a) {
+      if (mesh.on_min_face(v, a)) EXPECT_EQ(r.mesh.positions[v][a], target.min[a]);
+      if (mesh.on_max_face(v, a)) EXPECT_EQ(r.mesh.positions[v][a], target.max[a]);
+      if (mesh.on_min_face(v, 1) && a == 0) {
+        const double naive =
+            mesh.box.center(0) + r.box_scale[0] * (mesh.points[v][0] - mesh.box.center(0));
+        slide = std::max(slide, std::abs(r.mesh.positions[v][0] - naive));
+      }
+    }
+  EXPECT_GT(slide, 1e-3 * mesh.box.diagonal());  // the faces are not fixed tangentially
+}
+
+TEST_F(Barbell, ThePaperEnergyIsExactlyTheNaiveScaling) {
+  // F_M and F_R vanish for every affine map: the literal energy cannot protect anything
+  const CAR::Protective_mesh& mesh = resizer->protective_mesh();
+  CAR::Solver_options paper;
+  paper.energy = CAR::Energy::paper;
+  const CAR::Resizing_solver solver(mesh, resizer->mesh_importance(), 1000, {}, paper);
+  const CAR::Vec3 scale{1.5, 1, 1.2};
+  const auto r = solver.solve(scale, {});
+  double worst = 0;
+  for (std::size_t v = 0; v < mesh.points.size(); ++v)
+    for (int a = 0; a < 3; ++a) {
+      const double naive = mesh.box.center(a) + scale[a] * (mesh.points[v][a] - mesh.box.center(a));
+      worst = std::max(worst, std::abs(r.positions[v][a] - naive));
+    }
+  RecordProperty("paper_vs_naive", std::to_string(worst / mesh.box.diagonal()));
+  EXPECT_LE(worst, 1e-8 * mesh.box.diagonal());
+}
+
+TEST_F(Barbell, BadTargetsAreRefused) {
+  for (const CAR::Vec3 s : {CAR::Vec3{0, 1, 1}, CAR::Vec3{-1, 1, 1}, CAR::Vec3{1, NAN, 1},
+                            CAR::Vec3{1, 1, INFINITY}, CAR::Vec3{1, 1, 1e4}})
+    EXPECT_THROW(resizer->resize(s), CAR::Input_error);
+}
+
+TEST(Resizing, SurfaceMeshEntryPointsMoveTheVerticesInPlace) {
+  using Mesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
+  const CAR::Scene scene = CAR::make_barbell();
+  Mesh mesh;
+  std::vector<Mesh::Vertex_index> v;
+  for (const auto& p : scene.soup.points) v.push_back(mesh.add_vertex({p[0], p[1], p[2]}));
+  for (const auto& f : scene.soup.polygons) mesh.add_face(v[f[0]], v[f[1]], v[f[2]]);
+  ASSERT_EQ(mesh.number_of_faces(), scene.soup.polygons.size());
+  auto importance = mesh.add_property_map<Mesh::Vertex_index, double>("v:importance", 0).first;
+  for (std::size_t i : scene.important_vertices()) importance[v[i]] = 1;
+  CAR::Resizing_options options;
+  options.protective_mesh.target_tets = 10000;
+  Mesh copy = mesh;
+  const auto r = CAR::resize(
+      copy, {1.5, 1, 1},
+      CAR::parameters::resizing_options(options, CAR::parameters::importance_map(importance)));
+  EXPECT_EQ(r.mesh.inverted_tets, 0u);
+  std::vector<CAR::Vec3> after;
+  for (auto w : copy.vertices()) after.push_back({copy.point(w).x(), copy.point(w).y(), copy.point(w).z()});
+  std::vector<double> weights(scene.soup.points.size(), 0.0);
+  for (std::size_t i : scene.important_vertices()) weights[i] = 1;
+  const auto m = measure(scene.soup.points, after, CAR::triangulate_polygons(scene.soup).triangles,
+                         weights, {1.5, 1, 1});
+  EXPECT_LE(m.important_mean, m.naive_important_mean / 10);
+}
+
+TEST(Resizing, TableWithVaseKeepsTheVase) {
+  const CAR::Scene scene = CAR::make_table_with_vase();
+  std::vector<double> importance(scene.soup.points.size(), 0.0);
+  for (std::size_t v : scene.important_vertices()) importance[v] = 1;
+  const auto triangles = CAR::triangulate_polygons(scene.soup).triangles;
+  const CAR::Model_resizer resizer(scene.soup.points, triangles, importance);
+  for (const CAR::Vec3 s : {CAR::Vec3{1.5, 1, 1}, CAR::Vec3{1, 1, 1.3}}) {
+    const auto r = resizer.resize(s);
+    const Measured m = measure(scene.soup.points, r.points, triangles, importance, s);
+    EXPECT_LE(m.important_mean, m.naive_important_mean / 5);
+    EXPECT_EQ(m.flipped, 0u);
+    for (int a = 0; a < 3; ++a) EXPECT_LE(m.extent_error[a], 0.01);
+  }
+}
+
+TEST(Resizing, RealMultiComponentModelFromCgalData) {
+  // blobby_3cc.off: three components, from Debian's libcgal-demo
+  const std::string folder = std::string(CAR3_TEST_TMP_DIR) + "/cgal_data";
+  std::filesystem::create_directories(folder);
+  const std::string command = "tar -xzf '" + std::string(CAR3_CGAL_DATA_ARCHIVE) + "' -C '" +
+                              folder + "' data/meshes/blobby_3cc.off";
+  ASSERT_EQ(std::system(command.c_str()), 0) << "needs libcgal-demo: " << CAR3_CGAL_DATA_ARCHIVE;
+  const CAR::Polygon_soup soup = CAR::read_model(folder + "/data/meshes/blobby_3cc.off");
+  std::size_t components = 0;
+  const auto component = CAR::connected_components(soup, &components);
+  ASSERT_EQ(components, 3u);
+  std::vector<double> importance(soup.points.size(), 0.0);
+  for (std::size_t i = 0; i < soup.points.size(); ++i) importance[i] = component[i] == 0 ? 1 : 0;
+  const auto triangles = CAR::triangulate_polygons(soup).triangles;
+  const CAR::Model_resizer resizer(soup.points, triangles, importance);
+  for (const CAR::Vec3 s : {CAR::Vec3{1.5, 1, 1}, CAR::Vec3{1, 0.8, 1.3}}) {
+    const auto r = resizer.resize(s);
+    EXPECT_EQ(r.mesh.inverted_tets, 0u);
+    const Measured m = measure(soup.points, r.points, triangles, importance, s);
+    EXPECT_EQ(m.flipped, 0u);
+    EXPECT_LT(m.important_mean, m.naive_important_mean);
+    for (int a = 0; a < 3; ++a) EXPECT_LE(m.extent_error[a], 0.01) << "axis " << a;
+  }
+}
+
+TEST(Resizing, AFoldThatSurvivesEveryRetryIsAFailureNotAResult) {
+  // a coarse mesh, an extreme contrast and a large squeeze: the guard must either
+  // deliver a fold-free result or throw
+  const CAR::Scene scene = CAR::make_barbell();
+  std::vector<double> importance(scene.soup.points.size(), 0.0);
+  for (std::size_t v : scene.important_vertices()) importance[v] = 1;
+  CAR::Resizing_options options;
+  options.protective_mesh.target_tets = 2000;
+  options.contrast = 1e6;
+  options.retries = 0;
+  const CAR::Model_resizer resizer(scene.soup.points, CAR::triangulate_polygons(scene.soup).triangles,
+                                   importance, options);
+  try {
+    const auto r = resizer.resize({0.3, 3, 1});
+    EXPECT_EQ(r.mesh.inverted_tets, 0u);
+  } catch (const CAR::Resizing_failure& e) {
+    EXPECT_NE(std::string(e.what()).find("inverted"), std::string::npos);
+  }
+}
