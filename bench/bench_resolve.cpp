@@ -3,7 +3,7 @@
 //
 // Re-solve time for a new target on a prepared resizer, and quality on the
 // barbell against naive scaling, printed as Markdown rows for bench/RESULTS.md.
-//   bench_resolve [TETS] [RUNS]
+//   bench_resolve [TETS] [RUNS] [ITERATIONS]
 #include <CGAL/Content_aware_resizing_3/model_resizer.h>
 #include <CGAL/Content_aware_resizing_3/quality.h>
 #include <CGAL/Content_aware_resizing_3/scene_generator.h>
@@ -34,24 +34,27 @@ int main(int argc, char** argv) {
 
   CAR::Resizing_options options;
   options.protective_mesh.target_tets = tets;
+  if (argc > 3) options.solver.iterations = std::stoi(argv[3]);
   const auto t0 = std::chrono::steady_clock::now();
   const CAR::Model_resizer resizer(scene.soup.points, triangles, importance, options);
   const double build =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const auto& pm = resizer.protective_mesh();
-  std::printf("protective mesh: %zu tets, %zu vertices, min dihedral %.1f deg; build %.2f s "
-              "(tet mesh %.2f, factor %.3f, %s)\n\n",
-              pm.tets.size(), pm.points.size(), pm.min_dihedral_deg, build,
+  std::printf("protective mesh: %zu tets, %zu vertices, min dihedral %.1f deg; %d local/global "
+              "iteration(s); build %.2f s (tet mesh %.2f, factor %.3f, %s)\n\n",
+              pm.tets.size(), pm.points.size(), pm.min_dihedral_deg, options.solver.iterations, build,
               resizer.timings().tetmesh, resizer.timings().factor,
               CAR::Resizing_solver::factorization_name());
   std::printf("| scale | re-solve median ms | interpolate median ms | sphere anisotropy | naive | "
-              "naive / ours | min det J | retries |\n|---|---|---|---|---|---|---|---|\n");
+              "naive / ours | min det J | solves | retries |\n|---|---|---|---|---|---|---|---|---|\n");
   for (const CAR::Vec3 s : {CAR::Vec3{1.5, 1, 1}, CAR::Vec3{1, 1.4, 1}, CAR::Vec3{2, 1.2, 1}}) {
     std::vector<double> solve_ms, interpolate_ms;
     CAR::Resizing_result r;
     for (int k = 0; k < runs; ++k) {
-      r = resizer.resize(s);
-      solve_ms.push_back(1e3 * r.mesh.solve_seconds);
+      const auto start = std::chrono::steady_clock::now();
+      r = resizer.resize(s);  // everything a new target costs, fold check included
+      solve_ms.push_back(
+          1e3 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       interpolate_ms.push_back(1e3 * r.interpolate_seconds);
     }
     const auto ours = CAR::summarize_anisotropy(
@@ -61,9 +64,9 @@ int main(int argc, char** argv) {
         scene.soup.points, triangles,
         CAR::face_anisotropy(scene.soup.points, CAR::naive_scaling(scene.soup.points, s), triangles),
         spheres);
-    std::printf("| %g %g %g | %.1f | %.2f | %.4f | %.4f | %.1f | %.3f | %d |\n", s[0], s[1], s[2],
-                median(solve_ms), median(interpolate_ms), ours.mean, naive.mean,
-                naive.mean / ours.mean, r.mesh.min_det_J, r.retries_used);
+    std::printf("| %g %g %g | %.1f | %.2f | %.4f | %.4f | %.1f | %.3f | %d | %d |\n", s[0], s[1],
+                s[2], median(solve_ms), median(interpolate_ms), ours.mean, naive.mean,
+                naive.mean / ours.mean, r.mesh.min_det_J, r.solves, r.retries_used);
   }
   return 0;
 }

@@ -109,8 +109,11 @@ Resizing_result Model_resizer::Impl::solve_to_extent(const Resizing_solver& solv
                                                      const Vec3& scale) const {
   Resizing_result r;
   Vec3 box_scale = scale, previous_scale{}, previous_extent{};
+  double solve_seconds = 0;
   for (int it = 0; it < options.extent_iterations; ++it) {
     r.mesh = solver.solve(box_scale, {});
+    solve_seconds += r.mesh.solve_seconds;
+    r.mesh.solve_seconds = solve_seconds;  // all the solves this target took
     r.points = embedding.interpolate(mesh, r.mesh.positions);
     ++r.solves;
     r.box_scale = box_scale;
@@ -148,8 +151,10 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
     m.log("retry " + std::to_string(attempt) + ": " + std::to_string(result.mesh.inverted_tets) +
           " inverted tetrahedra, more smoothing and steps");
     const int solves = result.solves;
+    const double seconds = result.mesh.solve_seconds;
     result = m.solve_to_extent(*m.make_solver(m.retry_options(attempt)), scale);
     result.solves += solves;
+    result.mesh.solve_seconds += seconds;
     result.retries_used = attempt;
   }
   if (result.mesh.inverted_tets > 0)

@@ -176,6 +176,16 @@ struct Resizing_solver::Impl {
     std::unique_ptr<Factorization> factor;
   };
   std::array<Axis_system, 3> axis;
+  // The first global step has uniform targets s0 I, so its solution is
+  // s0 * by_uniform_scale + by_box_centre + box_scale * by_box_scale per
+  // coordinate: precomputed once, it makes that step three axpys.
+  struct First_step_basis {
+    Eigen::VectorXd by_uniform_scale, by_box_centre, by_box_scale;
+  };
+  std::array<First_step_basis, 3> first_step;
+
+  void precompute_first_step();
+  void first_global_step(const Vec3& scale, double uniform_scale, std::vector<Vec3>& x) const;
 
   void build(const std::vector<double>& importance, double contrast);
   Eigen::VectorXd content_rhs(int c, const std::vector<Eigen::Matrix3d>& targets) const;
@@ -264,6 +274,42 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
     factor_seconds += seconds_since(tf);
     if (s.factor->info() != Eigen::Success)
       throw Resizing_failure("the resizing system could not be factorised (not positive definite)");
+  }
+  if (options.energy == Energy::similarity) precompute_first_step();
+}
+
+void Resizing_solver::Impl::precompute_first_step() {
+  const std::vector<Eigen::Matrix3d> identity(mesh.tets.size(), Eigen::Matrix3d::Identity());
+  for (int c = 0; c < 3; ++c) {
+    const Axis_system& s = axis[c];
+    const Eigen::VectorXd full = content_rhs(c, identity);
+    Eigen::VectorXd rhs(Eigen::Index(s.free_vertices.size()));
+    for (std::size_t i = 0; i < s.free_vertices.size(); ++i)
+      rhs(Eigen::Index(i)) = full(Eigen::Index(s.free_vertices[i]));
+    // fixed values are centre + box_scale * (face coordinate - centre)
+    Eigen::VectorXd ones = Eigen::VectorXd::Constant(Eigen::Index(s.fixed_vertices.size()), mesh.box.center(c));
+    Eigen::VectorXd half(Eigen::Index(s.fixed_vertices.size()));
+    for (std::size_t f = 0; f < s.fixed_vertices.size(); ++f)
+      half(Eigen::Index(f)) = (mesh.on_min_face(s.fixed_vertices[f], c) ? -0.5 : 0.5) * mesh.box.extent(c);
+    first_step[c].by_uniform_scale = s.factor->solve(rhs);
+    first_step[c].by_box_centre = s.factor->solve(Eigen::VectorXd(-(s.free_fixed * ones)));
+    first_step[c].by_box_scale = s.factor->solve(Eigen::VectorXd(-(s.free_fixed * half)));
+  }
+}
+
+void Resizing_solver::Impl::first_global_step(const Vec3& scale, double uniform_scale,
+                                              std::vector<Vec3>& x) const {
+  for (int c = 0; c < 3; ++c) {
+    const Axis_system& s = axis[c];
+    const First_step_basis& b = first_step[c];
+    for (std::size_t i = 0; i < s.free_vertices.size(); ++i) {
+      const Eigen::Index k = Eigen::Index(i);
+      x[s.free_vertices[i]][c] =
+          uniform_scale * b.by_uniform_scale(k) + b.by_box_centre(k) + scale[c] * b.by_box_scale(k);
+    }
+    const Axis_box target_box = mesh.box.scaled(scale);
+    for (std::size_t v : s.fixed_vertices)
+      x[v][c] = mesh.on_min_face(v, c) ? target_box.min[c] : target_box.max[c];
   }
 }
 
@@ -363,17 +409,22 @@ Solve_result Resizing_solver::solve(const Vec3& scale,
         values[k] = rest + f * (constraint_values[k] - rest);
       }
       for (int it = 0; it < m.options.iterations; ++it) {
-        if (step == 1 && it == 0)
+        if (step == 1 && it == 0) {
           // First guess: every tetrahedron scaled uniformly by the smallest
           // factor, the largest similarity that fits the target in every axis
           // (exact for a uniform target).
-          std::fill(targets.begin(), targets.end(),
-                    std::min({s[0], s[1], s[2]}) * Eigen::Matrix3d::Identity());
-        else
+          const double s0 = std::min({s[0], s[1], s[2]});
+          if (m.constraints.empty()) {
+            m.first_global_step(s, s0, x);
+            continue;
+          }
+          std::fill(targets.begin(), targets.end(), s0 * Eigen::Matrix3d::Identity());
+        } else {
           tbb::parallel_for(std::size_t(0), m.mesh.tets.size(), [&](std::size_t t) {
             targets[t] = closest_similarity(deformation_gradient(m.gradients[t], m.mesh.tets[t], x),
                                             m.options.rotations, smallest_scale);
           });
+        }
         m.global_step(s, values, targets, x);
       }
     }

@@ -157,6 +157,10 @@ Options parse_command_line(int argc, const char* const* argv) {
         throw Input_error("--margin: must lie in (0, 10] (fraction of the bounding-box diagonal)");
     } else if (arg == "--steps") {
       o.resizing.solver.steps = int(parse_integer(value(i, arg), arg, 1, 1000));
+    } else if (arg == "--iterations") {
+      o.resizing.solver.iterations = int(parse_integer(value(i, arg), arg, 1, 1000));
+    } else if (arg == "--rotations") {
+      o.resizing.solver.rotations = true;
     } else if (arg == "--energy") {
       const std::string e = value(i, arg);
       if (e == "similarity") o.resizing.solver.energy = Energy::similarity;
@@ -202,6 +206,9 @@ options:
   --tets N           tetrahedra in the protective mesh (30000)
   --margin F         space around the model, fraction of its diagonal (0.1)
   --steps K          progressive steps from scale 1 to the target (1)
+  --iterations N     local/global iterations per step (1; 3 protects about
+                     25% better and costs about 5x per target)
+  --rotations        fit rotations in the local step (for parts that turn)
   --energy E         similarity (default) or paper (the paper's literal
                      energy, which reproduces naive scaling)
   --report DIR       write DIR/report.json (sizes, timings, quality)

@@ -36,8 +36,10 @@ struct Solver_options {
   double smoothness = 0.05;
   /// progressive steps from scale 1 to the target (the paper's k)
   int steps = 1;
-  /// local/global iterations in every step
-  int iterations = 3;
+  /// local/global iterations in every step; the first global step (uniform
+  /// targets) is precomputed, so 1 makes a new target nearly free, while 3
+  /// protect about 25% better at about 5x the cost (bench/RESULTS.md)
+  int iterations = 1;
   /// fit a rotation in the local step (similarity = scale x rotation);
   /// otherwise a pure scale, which suits axis-aligned resizing
   bool rotations = false;
