@@ -114,14 +114,17 @@ void write_model(const std::string& path, const Polygon_soup& soup) {
   } catch (const std::exception&) {
     ok = false;
   }
-  if (!ok || !fs::exists(temporary, ec)) {
+  replace_with_temporary(temporary.string(), path, ok && fs::exists(temporary, ec));
+}
+
+void replace_with_temporary(const std::string& temporary, const std::string& path, bool written) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (written) fs::rename(temporary, path, ec);
+  if (!written || ec) {
+    const std::string reason = ec ? " (" + ec.message() + ")" : "";
     fs::remove(temporary, ec);
-    throw Input_error(path + ": cannot be written");
-  }
-  fs::rename(temporary, target, ec);
-  if (ec) {
-    fs::remove(temporary, ec);
-    throw Input_error(path + ": cannot be written (" + ec.message() + ")");
+    throw Input_error(path + ": cannot be written" + reason);
   }
 }
 

@@ -203,6 +203,22 @@ TEST_F(Barbell, SoftPointConstraintsLandWhereAsked) {
   EXPECT_LT(CAR::part_shape_error(scene->soup.points, moved, sphere), 1e-2);
 }
 
+TEST_F(Barbell, RotationAwareLocalGlobalIterationsProtectAsWell) {
+  CAR::Solver_options options;
+  options.rotations = true;
+  options.iterations = 3;
+  options.steps = 2;
+  const CAR::Protective_mesh& mesh = resizer->protective_mesh();
+  const CAR::Resizing_solver solver(mesh, resizer->mesh_importance(), 1000, {}, options);
+  const CAR::Vec3 scale{1.5, 1, 1};
+  const auto r = solver.solve(scale, {});
+  EXPECT_EQ(r.inverted_tets, 0u);
+  const Measured m = measure(scene->soup.points, resizer->embedding().interpolate(mesh, r.positions),
+                             *triangles, *importance, scale);
+  EXPECT_LE(m.important_mean, m.naive_important_mean / 30);
+  EXPECT_EQ(m.flipped, 0u);
+}
+
 TEST_F(Barbell, BadTargetsAreRefused) {
   for (const CAR::Vec3 s : {CAR::Vec3{0, 1, 1}, CAR::Vec3{-1, 1, 1}, CAR::Vec3{1, NAN, 1},
                             CAR::Vec3{1, 1, INFINITY}, CAR::Vec3{1, 1, 1e4}})

@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "report.h"
 
+#include <CGAL/Content_aware_resizing_3/model_io.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -86,21 +88,13 @@ void write_text_file(const std::string& path, const std::string& text) {
   const fs::path target(path);
   const fs::path temporary = target.parent_path() / (".tmp-" + target.filename().string() + "-" +
                                                      std::to_string(::getpid()));
+  bool written = false;
   {
     std::ofstream out(temporary);
     out << text;
-    if (!out) {
-      std::error_code ec;
-      fs::remove(temporary, ec);
-      throw Input_error(path + ": cannot be written");
-    }
+    written = bool(out);
   }
-  std::error_code ec;
-  fs::rename(temporary, target, ec);
-  if (ec) {
-    fs::remove(temporary, ec);
-    throw Input_error(path + ": cannot be written (" + ec.message() + ")");
-  }
+  replace_with_temporary(temporary.string(), path, written);
 }
 
 }  // namespace cli

@@ -28,6 +28,11 @@ Polygon_soup read_model(const std::string& path);
 /// path is unwritable or its extension unknown.
 void write_model(const std::string& path, const Polygon_soup& soup);
 
+/// the last step of an atomic write: renames `temporary` (written beside
+/// `path`) over `path` if `written`, and otherwise, or if the rename fails,
+/// removes it and throws `Input_error`
+void replace_with_temporary(const std::string& temporary, const std::string& path, bool written);
+
 }  // namespace Content_aware_resizing_3
 }  // namespace CGAL
 
