@@ -81,8 +81,7 @@ Polygon_soup read_model(const std::string& path) {
   } catch (const std::exception& e) {
     throw Input_error(path + ": unreadable mesh (" + e.what() + ")");
   }
-  if (!ok && points.empty())
-    throw Input_error(path + ": unreadable mesh (malformed or truncated file)");
+  if (!ok) throw Input_error(path + ": unreadable mesh (malformed or truncated file)");
   Polygon_soup soup;
   soup.points.reserve(points.size());
   for (const Point& p : points) soup.points.push_back({p.x(), p.y(), p.z()});

@@ -114,7 +114,9 @@ Resizing_result Model_resizer::Impl::solve_to_extent(const Resizing_solver& solv
     r.mesh = solver.solve(box_scale, {});
     solve_seconds += r.mesh.solve_seconds;
     r.mesh.solve_seconds = solve_seconds;  // all the solves this target took
+    const auto t0 = std::chrono::steady_clock::now();
     r.points = embedding.interpolate(mesh, r.mesh.positions);
+    r.interpolate_seconds = seconds_since(t0);
     ++r.solves;
     r.box_scale = box_scale;
     const Axis_box got = bounding_box(r.points);
@@ -162,10 +164,6 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
                            " tetrahedra still inverted after " +
                            std::to_string(m.options.retries) +
                            " retries (try a smaller stretch, lower --contrast or more --margin)");
-  // the interpolation is timed alone for the report (solve_to_extent needs it too)
-  const auto t0 = std::chrono::steady_clock::now();
-  result.points = m.embedding.interpolate(m.mesh, result.mesh.positions);
-  result.interpolate_seconds = seconds_since(t0);
   return result;
 }
 

@@ -94,9 +94,10 @@ class Resizer {
 
     std::vector<Vec3> points;
     std::vector<double> weights;
+    std::map<vertex_descriptor, std::size_t> index;  // position in vertices(mesh)
     for (vertex_descriptor v : vertices(mesh)) {
       const auto& p = get(vpm, v);
-      m_index.emplace_back(v);
+      index.emplace(v, points.size());
       points.push_back({double(p.x()), double(p.y()), double(p.z())});
       weights.push_back(double(get(importance, v)));
     }
@@ -105,7 +106,7 @@ class Resizer {
     for (auto f : faces(mesh)) {
       polygon.clear();
       for (vertex_descriptor v : vertices_around_face(halfedge(f, mesh), mesh))
-        polygon.push_back(index_of(v));
+        polygon.push_back(index.at(v));
       for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
         triangles.push_back({polygon[0], polygon[k], polygon[k + 1]});
     }
@@ -136,16 +137,6 @@ class Resizer {
   const Model_resizer& model_resizer() const { return *m_resizer; }
 
  private:
-  std::size_t index_of(vertex_descriptor v) const {
-    // vertices(mesh) order; a binary search would need ordered descriptors
-    if (m_lookup.empty()) {
-      for (std::size_t i = 0; i < m_index.size(); ++i) m_lookup.emplace(m_index[i], i);
-    }
-    return m_lookup.at(v);
-  }
-
-  std::vector<vertex_descriptor> m_index;
-  mutable std::map<vertex_descriptor, std::size_t> m_lookup;
   std::unique_ptr<Model_resizer> m_resizer;
 };
 
