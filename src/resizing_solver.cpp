@@ -174,8 +174,25 @@ struct Resizing_solver::Impl {
     std::vector<std::size_t> free_vertices, fixed_vertices;
     Sparse free_fixed;                     // coupling of free to fixed unknowns
     std::unique_ptr<Factorization> factor;
+
+    /// the entries of `full` (one per mesh vertex) at the free vertices
+    Eigen::VectorXd free_part(const Eigen::VectorXd& full) const {
+      Eigen::VectorXd part(Eigen::Index(free_vertices.size()));
+      for (std::size_t i = 0; i < free_vertices.size(); ++i)
+        part(Eigen::Index(i)) = full(Eigen::Index(free_vertices[i]));
+      return part;
+    }
   };
   std::array<Axis_system, 3> axis;
+
+  /// coordinate c of every vertex fixed on a face of `box` normal to c
+  Eigen::VectorXd face_values(int c, const Axis_box& box) const {
+    const auto& fixed = axis[c].fixed_vertices;
+    Eigen::VectorXd values(Eigen::Index(fixed.size()));
+    for (std::size_t f = 0; f < fixed.size(); ++f)
+      values(Eigen::Index(f)) = mesh.on_min_face(fixed[f], c) ? box.min[c] : box.max[c];
+    return values;
+  }
   // The first global step has uniform targets s0 I, so its solution is
   // s0 * by_uniform_scale + by_box_centre + box_scale * by_box_scale per
   // coordinate: precomputed once, it makes that step three axpys.
@@ -282,18 +299,13 @@ void Resizing_solver::Impl::precompute_first_step() {
   const std::vector<Eigen::Matrix3d> identity(mesh.tets.size(), Eigen::Matrix3d::Identity());
   for (int c = 0; c < 3; ++c) {
     const Axis_system& s = axis[c];
-    const Eigen::VectorXd full = content_rhs(c, identity);
-    Eigen::VectorXd rhs(Eigen::Index(s.free_vertices.size()));
-    for (std::size_t i = 0; i < s.free_vertices.size(); ++i)
-      rhs(Eigen::Index(i)) = full(Eigen::Index(s.free_vertices[i]));
     // fixed values are centre + box_scale * (face coordinate - centre)
-    Eigen::VectorXd ones = Eigen::VectorXd::Constant(Eigen::Index(s.fixed_vertices.size()), mesh.box.center(c));
-    Eigen::VectorXd half(Eigen::Index(s.fixed_vertices.size()));
-    for (std::size_t f = 0; f < s.fixed_vertices.size(); ++f)
-      half(Eigen::Index(f)) = (mesh.on_min_face(s.fixed_vertices[f], c) ? -0.5 : 0.5) * mesh.box.extent(c);
-    first_step[c].by_uniform_scale = s.factor->solve(rhs);
-    first_step[c].by_box_centre = s.factor->solve(Eigen::VectorXd(-(s.free_fixed * ones)));
-    first_step[c].by_box_scale = s.factor->solve(Eigen::VectorXd(-(s.free_fixed * half)));
+    const Eigen::VectorXd centre =
+        Eigen::VectorXd::Constant(Eigen::Index(s.fixed_vertices.size()), mesh.box.center(c));
+    const Eigen::VectorXd offset = face_values(c, mesh.box) - centre;
+    first_step[c].by_uniform_scale = s.factor->solve(s.free_part(content_rhs(c, identity)));
+    first_step[c].by_box_centre = s.factor->solve(Eigen::VectorXd(-(s.free_fixed * centre)));
+    first_step[c].by_box_scale = s.factor->solve(Eigen::VectorXd(-(s.free_fixed * offset)));
   }
 }
 
@@ -307,9 +319,9 @@ void Resizing_solver::Impl::first_global_step(const Vec3& scale, double uniform_
       x[s.free_vertices[i]][c] =
           uniform_scale * b.by_uniform_scale(k) + b.by_box_centre(k) + scale[c] * b.by_box_scale(k);
     }
-    const Axis_box target_box = mesh.box.scaled(scale);
-    for (std::size_t v : s.fixed_vertices)
-      x[v][c] = mesh.on_min_face(v, c) ? target_box.min[c] : target_box.max[c];
+    const Eigen::VectorXd fixed = face_values(c, mesh.box.scaled(scale));
+    for (std::size_t f = 0; f < s.fixed_vertices.size(); ++f)
+      x[s.fixed_vertices[f]][c] = fixed(Eigen::Index(f));
   }
 }
 
@@ -337,14 +349,8 @@ void Resizing_solver::Impl::global_step(const Vec3& scale, const std::vector<dou
         for (int i = 0; i < 4; ++i)
           full(Eigen::Index(constraints[k].vertices[i])) +=
               constraints[k].weight * constraint_scale * constraints[k].weights[i] * values[k];
-    Eigen::VectorXd fixed(Eigen::Index(s.fixed_vertices.size()));
-    for (std::size_t f = 0; f < s.fixed_vertices.size(); ++f)
-      fixed(Eigen::Index(f)) = mesh.on_min_face(s.fixed_vertices[f], c) ? target_box.min[c]
-                                                                         : target_box.max[c];
-    Eigen::VectorXd rhs(Eigen::Index(s.free_vertices.size()));
-    for (std::size_t i = 0; i < s.free_vertices.size(); ++i)
-      rhs(Eigen::Index(i)) = full(Eigen::Index(s.free_vertices[i]));
-    rhs -= s.free_fixed * fixed;
+    const Eigen::VectorXd fixed = face_values(c, target_box);
+    const Eigen::VectorXd rhs = s.free_part(full) - s.free_fixed * fixed;
     const Eigen::VectorXd solution = s.factor->solve(rhs);
     for (std::size_t i = 0; i < s.free_vertices.size(); ++i)
       x[s.free_vertices[i]][c] = solution(Eigen::Index(i));

@@ -207,7 +207,7 @@ options:
   --margin F         space around the model, fraction of its diagonal (0.1)
   --steps K          progressive steps from scale 1 to the target (1)
   --iterations N     local/global iterations per step (1; 3 protects about
-                     25% better and costs about 5x per target)
+                     20% better and costs about 50x more per target)
   --rotations        fit rotations in the local step (for parts that turn)
   --energy E         similarity (default) or paper (the paper's literal
                      energy, which reproduces naive scaling)
