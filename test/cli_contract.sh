@@ -81,7 +81,15 @@ bad "bad tets"          barbell.off -o out.off --scale 1 1 1 --tets 12.5
 bad "bad energy"        barbell.off -o out.off --scale 1 1 1 --energy magic
 bad "unknown out ext"   barbell.off -o out.xyz --scale 1 1 1
 bad "missing out dir"   barbell.off -o nodir/out.off --scale 1 1 1
+# --- no valid result: a fold that survives every retry exits 1, writes nothing
 rm -f out.off
+"$CAR_RESIZE" barbell.off -o out.off --scale 0.05 20 1 "${spheres[@]}" --contrast 1000000 \
+  --tets 2000 --quiet 2>err.txt
+rc=$?
+check "fold-over: exit 1 (got $rc)" test $rc -eq 1
+check "fold-over: one line naming it" grep -q "inverted" err.txt
+check "fold-over: one line" test "$(wc -l <err.txt)" -eq 1
+check "fold-over: no output" test ! -e out.off
 "$CAR_RESIZE" nan.off -o out.off --scale 1 1 1 2>err.txt
 check "without --quiet the error is the last line" grep -q "error" <(tail -1 err.txt)
 "$CAR_RESIZE" barbell.off -o barbell.off --scale 1.2 1 1 --quiet 2>err.txt
