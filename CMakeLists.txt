@@ -33,6 +33,7 @@ add_library(content_aware_resizing_3
   src/importance_transfer.cpp
   src/resizing_solver.cpp
   src/quality.cpp
+  src/symmetry.cpp
   src/model_resizer.cpp
   src/model_io.cpp
   src/surface_mesh_instantiation.cpp)

@@ -42,6 +42,19 @@ std::pair<Polygon_soup, std::vector<double>> sub_soup(
   return {soup, values};
 }
 
+// The axis whose mid-plane of `box` the reflection is, within the angle and
+// the distance (fraction of the diagonal) `tolerance`, or -1.
+int mid_plane_axis(const Symmetry_relation& r, const Axis_box& box, double tolerance) {
+  if (r.type != Symmetry_type::reflection) return -1;
+  for (int a = 0; a < 3; ++a) {
+    const double sign = r.normal[a] < 0 ? -1 : 1;
+    if (std::acos(std::min(1.0, sign * r.normal[a])) <= tolerance &&
+        std::abs(sign * r.offset - box.center(a)) <= tolerance * box.diagonal())
+      return a;
+  }
+  return -1;
+}
+
 }  // namespace
 
 void validate_scale(const Vec3& scale) {
@@ -59,6 +72,10 @@ struct Model_resizer::Impl {
   std::vector<double> mesh_importance;
   std::unique_ptr<Resizing_solver> solver;
   Preparation_timings timings;
+  std::vector<Symmetry_relation> symmetries;
+  std::vector<Symmetry_constraint> symmetry_constraints;
+
+  void prepare_symmetries(const std::vector<std::array<std::int64_t, 4>>& neighbors);
 
   void log(const std::string& message) const {
     if (options.log) options.log(message);
@@ -79,7 +96,8 @@ struct Model_resizer::Impl {
   Resizing_result solve_to_extent(const Resizing_solver& solver, const Vec3& scale) const;
   std::unique_ptr<Resizing_solver> make_solver(const Solver_options& s, double contrast) const {
     return std::make_unique<Resizing_solver>(mesh, mesh_importance, contrast,
-                                             std::vector<Point_constraint>(), s);
+                                             std::vector<Point_constraint>(), s,
+                                             symmetry_constraints);
   }
 };
 
@@ -104,6 +122,19 @@ Model_resizer::Model_resizer(const std::vector<Vec3>& points,
   const double diagonal = m.model_box.diagonal();
   if (!(diagonal > 0) || !std::isfinite(diagonal))
     throw Input_error("the model has no extent (all points coincide)");
+
+  if (!(m.options.symmetry_weight >= 0) || !std::isfinite(m.options.symmetry_weight))
+    throw Input_error("the symmetry weight must be finite and non-negative");
+  m.symmetries = m.options.symmetries;
+  if (m.options.mirror_mesh)
+    for (Symmetry_relation& r : m.symmetries) {
+      const int a = mid_plane_axis(r, m.model_box, m.options.mirror_tolerance);
+      if (a < 0) continue;
+      m.options.protective_mesh.mirror_axes[a] = true;
+      r.normal = {0, 0, 0};
+      r.normal[a] = 1;
+      r.offset = m.model_box.center(a);
+    }
 
   Polygon_soup soup{points, {}};
   for (const auto& t : triangles) soup.polygons.push_back({t[0], t[1], t[2]});
@@ -145,7 +176,12 @@ Model_resizer::Model_resizer(const std::vector<Vec3>& points,
           embed_points(m.mesh, neighbors, open_samples.points), open_samples.importance);
     }
   }
+  // a mirrored mesh gets mirrored importance, so that the energy is symmetric
+  for (const auto& mirror : m.mesh.mirror_vertex)
+    for (std::size_t v = 0; v < mirror.size(); ++v)
+      m.mesh_importance[v] = std::max(m.mesh_importance[v], m.mesh_importance[mirror[v]]);
   m.timings.transfer = seconds_since(t0);
+  m.prepare_symmetries(neighbors);
 
   m.log("factorisation");
   m.solver = m.make_solver(m.options.solver, m.options.contrast);
@@ -153,6 +189,30 @@ Model_resizer::Model_resizer(const std::vector<Vec3>& points,
 }
 
 Model_resizer::~Model_resizer() = default;
+
+void Model_resizer::Impl::prepare_symmetries(
+    const std::vector<std::array<std::int64_t, 4>>& neighbors) {
+  for (const Symmetry_relation& r : symmetries) {
+    if (r.pairs.empty()) continue;
+    if (!(r.weight >= 0) || !std::isfinite(r.weight))
+      throw Input_error("symmetry relation weights must be finite and non-negative");
+    std::vector<Vec3> ends;
+    for (const auto& [p, q] : r.pairs) {
+      ends.push_back(p);
+      ends.push_back(q);
+    }
+    for (const Vec3& p : ends)
+      for (int a = 0; a < 3; ++a)
+        if (!(p[a] >= mesh.box.min[a] && p[a] <= mesh.box.max[a]))
+          throw Input_error("a symmetric pair lies outside the protective box");
+    const Embedding e = embed_points(mesh, neighbors, ends);
+    Symmetry_constraint k{r, {}, options.symmetry_weight * r.weight};
+    for (std::size_t i = 0; i < r.pairs.size(); ++i)
+      k.pairs.push_back({Embedded_point{mesh.tets[e.tet[2 * i]], e.weights[2 * i]},
+                         Embedded_point{mesh.tets[e.tet[2 * i + 1]], e.weights[2 * i + 1]}});
+    symmetry_constraints.push_back(std::move(k));
+  }
+}
 
 // Solves for `scale`, correcting the protective box's target per axis until
 // the model's own extent is `scale` times its original one: the important
@@ -228,6 +288,9 @@ const std::vector<double>& Model_resizer::mesh_importance() const {
 }
 const Preparation_timings& Model_resizer::timings() const { return m_impl->timings; }
 const Axis_box& Model_resizer::model_box() const { return m_impl->model_box; }
+const std::vector<Symmetry_relation>& Model_resizer::symmetries() const {
+  return m_impl->symmetries;
+}
 
 }  // namespace Content_aware_resizing_3
 }  // namespace CGAL

@@ -138,6 +138,62 @@ Vec3 cross(const Vec3& a, const Vec3& b) {
 }
 double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
 
+// Mesh_3 puts face vertices within an ulp of the face, sometimes outside:
+// puts them on it and records which faces each vertex is on.
+void snap_to_box_faces(Protective_mesh& mesh, const Axis_box& box) {
+  const double tolerance = 1e-9 * box.diagonal();
+  mesh.box_faces.assign(mesh.points.size(), 0);
+  for (std::size_t v = 0; v < mesh.points.size(); ++v)
+    for (int a = 0; a < 3; ++a) {
+      double& x = mesh.points[v][a];
+      if (std::abs(x - box.min[a]) <= tolerance) {
+        x = box.min[a];
+        mesh.box_faces[v] |= 1u << (2 * a);
+      } else if (std::abs(x - box.max[a]) <= tolerance) {
+        x = box.max[a];
+        mesh.box_faces[v] |= 1u << (2 * a + 1);
+      }
+    }
+}
+
+// The mesh and its reflection about the plane x_axis = plane, which must be
+// the max face of `half` along `axis`: the face's vertices are shared and
+// the reflected tetrahedra reoriented.
+Protective_mesh mirrored(const Protective_mesh& half, int axis, double plane) {
+  Protective_mesh mesh = half;
+  const std::size_t n = half.points.size();
+  std::vector<std::size_t> image(n);
+  for (std::size_t v = 0; v < n; ++v) {
+    if (half.on_max_face(v, axis)) {  // on the plane: its own image
+      image[v] = v;
+      mesh.box_faces[v] &= static_cast<unsigned char>(~(1u << (2 * axis + 1)));
+      continue;
+    }
+    image[v] = mesh.points.size();
+    Vec3 p = half.points[v];
+    p[axis] = 2 * plane - p[axis];
+    mesh.points.push_back(p);
+    unsigned char faces = half.box_faces[v];
+    if (half.on_min_face(v, axis)) faces = static_cast<unsigned char>(faces ^ (3u << (2 * axis)));
+    mesh.box_faces.push_back(faces);
+  }
+  for (const auto& t : half.tets)  // a reflection reverses orientation
+    mesh.tets.push_back({image[t[0]], image[t[1]], image[t[3]], image[t[2]]});
+  for (auto& other : mesh.mirror_vertex) {  // the mirrors commute
+    if (other.empty()) continue;
+    other.resize(mesh.points.size());
+    for (std::size_t v = 0; v < n; ++v) other[image[v]] = image[other[v]];
+  }
+  auto& own = mesh.mirror_vertex[axis];
+  own.resize(mesh.points.size());
+  for (std::size_t v = 0; v < n; ++v) {
+    own[v] = image[v];
+    own[image[v]] = v;
+  }
+  mesh.box.max[axis] = 2 * plane - half.box.min[axis];
+  return mesh;
+}
+
 }  // namespace
 
 double signed_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
@@ -180,7 +236,11 @@ Protective_mesh make_protective_mesh(const Axis_box& box, double model_diagonal,
   sizing.grading = options.grading;
   fit_sizing_to_tet_count(sizing, box, options.target_tets, options.refinement);
 
-  Box_surface surface = triangulated_box(box);
+  // with mirror axes, only the part below each mid-plane is meshed
+  Axis_box part = box;
+  for (int a = 0; a < 3; ++a)
+    if (options.mirror_axes[a]) part.max[a] = box.center(a);
+  Box_surface surface = triangulated_box(part);
   Domain domain(surface);
   domain.detect_features();
   namespace p = CGAL::parameters;
@@ -191,7 +251,7 @@ Protective_mesh make_protective_mesh(const Axis_box& box, double model_diagonal,
       make_mesh_3<C3t3>(domain, criteria, p::perturb(), p::exude(), p::no_lloyd(), p::no_odt());
 
   Protective_mesh mesh;
-  mesh.box = box;
+  mesh.box = part;
   std::unordered_map<Tr::Vertex_handle, std::size_t> index;
   auto index_of = [&](Tr::Vertex_handle v) {
     auto [it, inserted] = index.emplace(v, mesh.points.size());
@@ -204,32 +264,21 @@ Protective_mesh make_protective_mesh(const Axis_box& box, double model_diagonal,
   for (auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c)
     mesh.tets.push_back({index_of(c->vertex(0)), index_of(c->vertex(1)), index_of(c->vertex(2)),
                          index_of(c->vertex(3))});
-
-  // Mesh_3 puts face vertices within an ulp of the face, sometimes outside.
-  const double tolerance = 1e-9 * box.diagonal();
-  mesh.box_faces.assign(mesh.points.size(), 0);
-  for (std::size_t v = 0; v < mesh.points.size(); ++v)
-    for (int a = 0; a < 3; ++a) {
-      double& x = mesh.points[v][a];
-      if (std::abs(x - box.min[a]) <= tolerance) {
-        x = box.min[a];
-        mesh.box_faces[v] |= 1u << (2 * a);
-      } else if (std::abs(x - box.max[a]) <= tolerance) {
-        x = box.max[a];
-        mesh.box_faces[v] |= 1u << (2 * a + 1);
-      }
-    }
+  snap_to_box_faces(mesh, part);
+  for (auto& t : mesh.tets)
+    if (signed_volume(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]],
+                      mesh.points[t[3]]) < 0)
+      std::swap(t[2], t[3]);
+  for (int a = 0; a < 3; ++a)
+    if (options.mirror_axes[a]) mesh = mirrored(mesh, a, part.max[a]);
+  mesh.box = box;
+  snap_to_box_faces(mesh, box);  // the reflected min faces, within rounding of the max ones
 
   double volume = 0;
   mesh.min_dihedral_deg = 180;
-  for (auto& t : mesh.tets) {
+  for (const auto& t : mesh.tets) {
     const auto& P = mesh.points;
-    double vol = signed_volume(P[t[0]], P[t[1]], P[t[2]], P[t[3]]);
-    if (vol < 0) {
-      std::swap(t[2], t[3]);
-      vol = -vol;
-    }
-    volume += vol;
+    volume += signed_volume(P[t[0]], P[t[1]], P[t[2]], P[t[3]]);
     mesh.min_dihedral_deg =
         std::min(mesh.min_dihedral_deg, min_dihedral_angle_deg(P[t[0]], P[t[1]], P[t[2]], P[t[3]]));
   }

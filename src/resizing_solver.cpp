@@ -6,9 +6,13 @@
 //   sum_t a_t |grad_t x - S_t[c,:]|^2                         (content)
 // + smoothness * sum_{t~t'} u_tt' |grad_t x - grad_t' x|^2    (paper's F_R)
 // + sum_k w_k (B_k x - value_k)^2                             (soft constraints)
+// + sum_r w_r sum_pairs (L_r[c,c] B_p x - B_q x + a_rc - value_pc)^2   (symmetry)
 // with x fixed on the box faces normal to c, free on the others (sliding).
 // S_t, the closest similarity to the current gradient, comes from the local
-// step; so the matrix is fixed and every global step is back-substitution.
+// step, and so does the part of each symmetry's linear map L_r that mixes
+// the coordinates (value_pc); L_r[c,c] is the rest map's, and the affine
+// part a_rc an extra unknown. So the matrix is fixed and every global step
+// is back-substitution.
 #include <CGAL/Content_aware_resizing_3/mean_value_coordinates_3.h>
 #include <CGAL/Content_aware_resizing_3/resizing_solver.h>
 
@@ -158,6 +162,40 @@ void add_one_ring_mvc(Triplets& out, const Protective_mesh& mesh,
   }
 }
 
+Eigen::Matrix3d mat(const Mat3& m) {
+  Eigen::Matrix3d r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r(i, j) = m[i][j];
+  return r;
+}
+
+Vec3 to_vec3(const Eigen::Vector3d& v) { return {v(0), v(1), v(2)}; }
+
+Mat3 to_mat3(const Eigen::Matrix3d& m) {
+  Mat3 r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r[i][j] = m(i, j);
+  return r;
+}
+
+// the linear part of a relation's transformation
+Eigen::Matrix3d linear_part(const Symmetry_relation& r) {
+  if (r.type == Symmetry_type::rigid) return mat(r.rotation);
+  const Eigen::Vector3d n = vec(r.normal);
+  return Eigen::Matrix3d::Identity() - 2 * n * n.transpose();
+}
+
+Eigen::Vector3d affine_part(const Symmetry_relation& r) {
+  if (r.type == Symmetry_type::rigid) return vec(r.translation);
+  return 2 * r.offset * vec(r.normal);
+}
+
+Eigen::Vector3d embedded_position(const Embedded_point& e, const std::vector<Vec3>& x) {
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 4; ++i) p += e.weights[i] * vec(x[e.vertices[i]]);
+  return p;
+}
+
 }  // namespace
 
 struct Resizing_solver::Impl {
@@ -169,21 +207,66 @@ struct Resizing_solver::Impl {
   double constraint_scale = 1;  // turns relative constraint weights into absolute ones
   double factor_seconds = 0;
 
+  // the symmetry term: rest linear maps, and the tetrahedra of the pairs
+  // (for the deformation gradients the rigid fit aligns)
+  struct Symmetry_data {
+    Symmetry_constraint constraint;
+    Eigen::Matrix3d rest_linear;
+    std::vector<std::array<Tet_gradients, 2>> pair_gradients;
+    std::array<bool, 3> free_affine;  // is the affine part an unknown on this axis
+  };
+  std::vector<Symmetry_data> symmetries;
+  // per relation and pair, the value of each axis' row (local step)
+  using Symmetry_values = std::vector<std::vector<Eigen::Vector3d>>;
+
+  // One system per coordinate. Its unknowns are the free mesh vertices and
+  // the symmetries' affine parts, numbered after the mesh vertices.
   struct Axis_system {
-    std::vector<std::int64_t> free_index;  // -1 for vertices fixed on a box face
-    std::vector<std::size_t> free_vertices, fixed_vertices;
-    Sparse free_fixed;                     // coupling of free to fixed unknowns
+    std::vector<std::int64_t> free_index;  // -2 - k for the k-th fixed vertex
+    std::vector<std::size_t> free_unknowns, fixed_vertices;
+    std::vector<std::int64_t> affine_unknown;  // per symmetry, -1 if fixed
+    std::size_t unknowns = 0;                  // mesh vertices + affine parts
+    Sparse free_fixed;                         // coupling of free to fixed unknowns
     std::unique_ptr<Factorization> factor;
 
-    /// the entries of `full` (one per mesh vertex) at the free vertices
+    /// the entries of `full` (one per unknown) at the free ones
     Eigen::VectorXd free_part(const Eigen::VectorXd& full) const {
-      Eigen::VectorXd part(Eigen::Index(free_vertices.size()));
-      for (std::size_t i = 0; i < free_vertices.size(); ++i)
-        part(Eigen::Index(i)) = full(Eigen::Index(free_vertices[i]));
+      Eigen::VectorXd part(Eigen::Index(free_unknowns.size()));
+      for (std::size_t i = 0; i < free_unknowns.size(); ++i)
+        part(Eigen::Index(i)) = full(Eigen::Index(free_unknowns[i]));
       return part;
     }
   };
   std::array<Axis_system, 3> axis;
+
+  double symmetry_row_weight(const Symmetry_data& d) const {
+    return d.constraint.weight * constraint_scale / double(d.constraint.pairs.size());
+  }
+  // the rows of the symmetry term on axis c: L[c,c] p_c - q_c (+ a_c)
+  template <class Row_function>
+  void for_each_symmetry_row(int c, Row_function&& f) const {
+    std::vector<std::pair<std::size_t, double>> row;
+    for (std::size_t r = 0; r < symmetries.size(); ++r) {
+      const Symmetry_data& d = symmetries[r];
+      const double diagonal = d.rest_linear(c, c);
+      for (std::size_t k = 0; k < d.constraint.pairs.size(); ++k) {
+        const auto& [p, q] = d.constraint.pairs[k];
+        row.clear();
+        for (int i = 0; i < 4; ++i) row.emplace_back(p.vertices[i], diagonal * p.weights[i]);
+        for (int i = 0; i < 4; ++i) row.emplace_back(q.vertices[i], -q.weights[i]);
+        if (axis[c].affine_unknown[r] >= 0) row.emplace_back(std::size_t(axis[c].affine_unknown[r]), 1.0);
+        f(r, k, row, symmetry_row_weight(d));
+      }
+    }
+  }
+  void prepare_symmetries(const std::vector<Symmetry_constraint>& input);
+  /// whether no symmetry's rest map mixes the coordinates
+  bool symmetries_are_diagonal() const {
+    for (const Symmetry_data& d : symmetries)
+      if (!d.rest_linear.isDiagonal(1e-12)) return false;
+    return true;
+  }
+  Symmetry_values symmetry_values(const std::vector<Vec3>& x) const;
 
   /// coordinate c of every vertex fixed on a face of `box` normal to c
   Eigen::VectorXd face_values(int c, const Axis_box& box) const {
@@ -204,13 +287,16 @@ struct Resizing_solver::Impl {
   void precompute_first_step();
   void first_global_step(const Vec3& scale, double uniform_scale, std::vector<Vec3>& x) const;
 
-  void build(const std::vector<double>& importance, double contrast);
+  void build(const std::vector<double>& importance, double contrast,
+             const std::vector<Symmetry_constraint>& symmetry_input);
   Eigen::VectorXd content_rhs(int c, const std::vector<Eigen::Matrix3d>& targets) const;
   void global_step(const Vec3& scale, const std::vector<double>& values,
-                   const std::vector<Eigen::Matrix3d>& targets, std::vector<Vec3>& x) const;
+                   const std::vector<Eigen::Matrix3d>& targets, const Symmetry_values& symmetry,
+                   std::vector<Vec3>& x) const;
 };
 
-void Resizing_solver::Impl::build(const std::vector<double>& importance, double contrast) {
+void Resizing_solver::Impl::build(const std::vector<double>& importance, double contrast,
+                                  const std::vector<Symmetry_constraint>& symmetry_input) {
   const std::size_t n = mesh.points.size();
   gradients.reserve(mesh.tets.size());
   for (const auto& t : mesh.tets) gradients.push_back(tet_gradients(mesh, t));
@@ -251,16 +337,20 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
   shared.setFromTriplets(shared_entries.begin(), shared_entries.end());
   Triplets().swap(shared_entries);
 
+  prepare_symmetries(symmetry_input);
   for (int c = 0; c < 3; ++c) {
     Axis_system& s = axis[c];
-    s.free_index.assign(n, -1);
-    for (std::size_t v = 0; v < n; ++v) {
-      if (mesh.on_min_face(v, c) || mesh.on_max_face(v, c)) {
+    s.unknowns = n;
+    for (const Symmetry_data& d : symmetries)
+      s.affine_unknown.push_back(d.free_affine[c] ? std::int64_t(s.unknowns++) : -1);
+    s.free_index.assign(s.unknowns, -1);
+    for (std::size_t v = 0; v < s.unknowns; ++v) {
+      if (v < n && (mesh.on_min_face(v, c) || mesh.on_max_face(v, c))) {
         s.free_index[v] = -std::int64_t(s.fixed_vertices.size()) - 2;
         s.fixed_vertices.push_back(v);
       } else {
-        s.free_index[v] = std::int64_t(s.free_vertices.size());
-        s.free_vertices.push_back(v);
+        s.free_index[v] = std::int64_t(s.free_unknowns.size());
+        s.free_unknowns.push_back(v);
       }
     }
     Triplets entries;
@@ -270,6 +360,9 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
         for (int i = 0; i < 4; ++i) row.emplace_back(k.vertices[i], k.weights[i]);
         add_squared_row(entries, row, k.weight * constraint_scale);
       }
+    for_each_symmetry_row(c, [&](std::size_t, std::size_t, const auto& row, double w) {
+      add_squared_row(entries, row, w);
+    });
     Triplets free_free, free_fixed;
     free_free.reserve(std::size_t(shared.nonZeros()) + entries.size());
     auto split = [&](Eigen::Index row, Eigen::Index col, double value) {
@@ -281,9 +374,9 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
     for (Eigen::Index col = 0; col < shared.outerSize(); ++col)
       for (Sparse::InnerIterator it(shared, col); it; ++it) split(it.row(), col, it.value());
     for (const auto& e : entries) split(e.row(), e.col(), e.value());
-    Sparse A(int(s.free_vertices.size()), int(s.free_vertices.size()));
+    Sparse A(int(s.free_unknowns.size()), int(s.free_unknowns.size()));
     A.setFromTriplets(free_free.begin(), free_free.end());
-    s.free_fixed.resize(int(s.free_vertices.size()), int(s.fixed_vertices.size()));
+    s.free_fixed.resize(int(s.free_unknowns.size()), int(s.fixed_vertices.size()));
     s.free_fixed.setFromTriplets(free_fixed.begin(), free_fixed.end());
     s.factor = std::make_unique<Factorization>();
     const auto tf = std::chrono::steady_clock::now();
@@ -293,6 +386,66 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
       throw Resizing_failure("the resizing system could not be factorised (not positive definite)");
   }
   if (options.energy == Energy::similarity) precompute_first_step();
+}
+
+void Resizing_solver::Impl::prepare_symmetries(const std::vector<Symmetry_constraint>& input) {
+  for (const Symmetry_constraint& k : input) {
+    if (k.pairs.empty() || k.weight == 0) continue;  // no term, and no affine unknown
+    Symmetry_data d{k, linear_part(k.relation), {}, {}};
+    for (const auto& [p, q] : k.pairs)
+      d.pair_gradients.push_back({tet_gradients(mesh, p.vertices), tet_gradients(mesh, q.vertices)});
+    // a reflection moves points only along its normal
+    for (int c = 0; c < 3; ++c)
+      d.free_affine[c] = k.relation.type == Symmetry_type::rigid || k.relation.normal[c] != 0;
+    symmetries.push_back(std::move(d));
+  }
+}
+
+// The local step of the symmetry term: fit each relation to its pairs in
+// `x` (with the rigid ones' frames, the deformation gradients at the pairs,
+// as the paper's Eq. 3), then the values of its rows: what the fitted map
+// adds to the rest map's diagonal, and the affine part where it is fixed.
+Resizing_solver::Impl::Symmetry_values Resizing_solver::Impl::symmetry_values(
+    const std::vector<Vec3>& x) const {
+  Symmetry_values values(symmetries.size());
+  for (std::size_t r = 0; r < symmetries.size(); ++r) {
+    const Symmetry_data& d = symmetries[r];
+    const auto& pairs = d.constraint.pairs;
+    std::vector<std::array<Vec3, 2>> positions(pairs.size());
+    for (std::size_t k = 0; k < pairs.size(); ++k)
+      positions[k] = {to_vec3(embedded_position(pairs[k][0], x)),
+                      to_vec3(embedded_position(pairs[k][1], x))};
+    Symmetry_relation fitted = d.constraint.relation;
+    std::vector<std::array<Mat3, 2>> frames;
+    double kappa = 0;
+    if (fitted.type == Symmetry_type::rigid && options.frame_alignment > 0) {
+      Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+      for (const auto& [p, q] : positions) centroid += vec(p);
+      centroid /= double(positions.size());
+      for (std::size_t k = 0; k < pairs.size(); ++k) {
+        kappa += (vec(positions[k][0]) - centroid).squaredNorm();
+        // the frame at p is J_p, the one at q is J_q R_rest (q's rest frame is
+        // p's rotated)
+        frames.push_back(
+            {to_mat3(deformation_gradient(d.pair_gradients[k][0], pairs[k][0].vertices, x)),
+             to_mat3(deformation_gradient(d.pair_gradients[k][1], pairs[k][1].vertices, x) *
+                 d.rest_linear)});
+      }
+      kappa *= options.frame_alignment / double(pairs.size());
+    }
+    fit_transformation(fitted, positions, frames, kappa);
+    Eigen::Matrix3d mixing = linear_part(fitted);
+    mixing -= Eigen::Matrix3d(d.rest_linear.diagonal().asDiagonal());
+    const Eigen::Vector3d affine = affine_part(fitted);
+    values[r].resize(pairs.size());
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      Eigen::Vector3d v = -(mixing * vec(positions[k][0]));
+      for (int c = 0; c < 3; ++c)
+        if (!d.free_affine[c]) v(c) -= affine(c);
+      values[r][k] = v;
+    }
+  }
+  return values;
 }
 
 void Resizing_solver::Impl::precompute_first_step() {
@@ -314,9 +467,10 @@ void Resizing_solver::Impl::first_global_step(const Vec3& scale, double uniform_
   for (int c = 0; c < 3; ++c) {
     const Axis_system& s = axis[c];
     const First_step_basis& b = first_step[c];
-    for (std::size_t i = 0; i < s.free_vertices.size(); ++i) {
+    for (std::size_t i = 0; i < s.free_unknowns.size(); ++i) {
+      if (s.free_unknowns[i] >= x.size()) continue;  // a symmetry's affine part
       const Eigen::Index k = Eigen::Index(i);
-      x[s.free_vertices[i]][c] =
+      x[s.free_unknowns[i]][c] =
           uniform_scale * b.by_uniform_scale(k) + b.by_box_centre(k) + scale[c] * b.by_box_scale(k);
     }
     const Eigen::VectorXd fixed = face_values(c, mesh.box.scaled(scale));
@@ -327,7 +481,7 @@ void Resizing_solver::Impl::first_global_step(const Vec3& scale, double uniform_
 
 Eigen::VectorXd Resizing_solver::Impl::content_rhs(
     int c, const std::vector<Eigen::Matrix3d>& targets) const {
-  Eigen::VectorXd r = Eigen::VectorXd::Zero(Eigen::Index(mesh.points.size()));
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(Eigen::Index(axis[c].unknowns));
   if (targets.empty()) return r;
   for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
     const Eigen::Vector3d target_row = targets[t].row(c).transpose();
@@ -339,6 +493,7 @@ Eigen::VectorXd Resizing_solver::Impl::content_rhs(
 
 void Resizing_solver::Impl::global_step(const Vec3& scale, const std::vector<double>& values,
                                         const std::vector<Eigen::Matrix3d>& targets,
+                                        const Symmetry_values& symmetry,
                                         std::vector<Vec3>& x) const {
   const Axis_box target_box = mesh.box.scaled(scale);
   for (int c = 0; c < 3; ++c) {
@@ -349,11 +504,15 @@ void Resizing_solver::Impl::global_step(const Vec3& scale, const std::vector<dou
         for (int i = 0; i < 4; ++i)
           full(Eigen::Index(constraints[k].vertices[i])) +=
               constraints[k].weight * constraint_scale * constraints[k].weights[i] * values[k];
+    if (!symmetry.empty())
+      for_each_symmetry_row(c, [&](std::size_t r, std::size_t k, const auto& row, double w) {
+        for (const auto& [i, a] : row) full(Eigen::Index(i)) += w * a * symmetry[r][k](c);
+      });
     const Eigen::VectorXd fixed = face_values(c, target_box);
     const Eigen::VectorXd rhs = s.free_part(full) - s.free_fixed * fixed;
     const Eigen::VectorXd solution = s.factor->solve(rhs);
-    for (std::size_t i = 0; i < s.free_vertices.size(); ++i)
-      x[s.free_vertices[i]][c] = solution(Eigen::Index(i));
+    for (std::size_t i = 0; i < s.free_unknowns.size(); ++i)
+      if (s.free_unknowns[i] < x.size()) x[s.free_unknowns[i]][c] = solution(Eigen::Index(i));
     for (std::size_t f = 0; f < s.fixed_vertices.size(); ++f)
       x[s.fixed_vertices[f]][c] = fixed(Eigen::Index(f));
   }
@@ -361,7 +520,8 @@ void Resizing_solver::Impl::global_step(const Vec3& scale, const std::vector<dou
 
 Resizing_solver::Resizing_solver(const Protective_mesh& mesh, const std::vector<double>& importance,
                                  double contrast, std::vector<Point_constraint> constraints,
-                                 const Solver_options& options)
+                                 const Solver_options& options,
+                                 std::vector<Symmetry_constraint> symmetries)
     : m_impl(std::make_unique<Impl>()) {
   if (importance.size() != mesh.points.size())
     throw std::invalid_argument("Resizing_solver: one importance value per mesh vertex expected");
@@ -371,7 +531,10 @@ Resizing_solver::Resizing_solver(const Protective_mesh& mesh, const std::vector<
   m_impl->mesh = mesh;
   m_impl->options = options;
   m_impl->constraints = std::move(constraints);
-  m_impl->build(importance, contrast);
+  for (const Symmetry_constraint& k : symmetries)
+    if (!(k.weight >= 0) || !std::isfinite(k.weight))
+      throw Input_error("symmetry weights must be finite and non-negative");
+  m_impl->build(importance, contrast, symmetries);
 }
 
 Resizing_solver::~Resizing_solver() = default;
@@ -400,7 +563,7 @@ Solve_result Resizing_solver::solve(const Vec3& scale,
   const double smallest_scale = 1e-2 * std::min({scale[0], scale[1], scale[2]});
 
   if (m.options.energy == Energy::paper) {
-    m.global_step(scale, constraint_values, {}, x);
+    m.global_step(scale, constraint_values, {}, {}, x);
   } else {
     std::vector<Eigen::Matrix3d> targets(m.mesh.tets.size());
     for (int step = 1; step <= m.options.steps; ++step) {
@@ -420,18 +583,30 @@ Solve_result Resizing_solver::solve(const Vec3& scale,
           // factor, the largest similarity that fits the target in every axis
           // (exact for a uniform target).
           const double s0 = std::min({s[0], s[1], s[2]});
-          if (m.constraints.empty()) {
+          if (m.constraints.empty() && m.symmetries_are_diagonal()) {
             m.first_global_step(s, s0, x);
             continue;
           }
           std::fill(targets.begin(), targets.end(), s0 * Eigen::Matrix3d::Identity());
-        } else {
-          tbb::parallel_for(std::size_t(0), m.mesh.tets.size(), [&](std::size_t t) {
-            targets[t] = closest_similarity(deformation_gradient(m.gradients[t], m.mesh.tets[t], x),
-                                            m.options.rotations, smallest_scale);
-          });
+          // symmetries that mix coordinates are first fitted to the naive
+          // scaling; for the others the rest values (0) are exact
+          Impl::Symmetry_values symmetry;
+          if (!m.symmetries_are_diagonal()) {
+            const Axis_box box = m.mesh.box.scaled(s);
+            std::vector<Vec3> naive = x;
+            for (Vec3& p : naive)
+              for (int c = 0; c < 3; ++c)
+                p[c] = box.center(c) + s[c] * (p[c] - m.mesh.box.center(c));
+            symmetry = m.symmetry_values(naive);
+          }
+          m.global_step(s, values, targets, symmetry, x);
+          continue;
         }
-        m.global_step(s, values, targets, x);
+        tbb::parallel_for(std::size_t(0), m.mesh.tets.size(), [&](std::size_t t) {
+          targets[t] = closest_similarity(deformation_gradient(m.gradients[t], m.mesh.tets[t], x),
+                                          m.options.rotations, smallest_scale);
+        });
+        m.global_step(s, values, targets, m.symmetry_values(x), x);
       }
     }
   }

@@ -11,6 +11,7 @@
 #include <CGAL/Content_aware_resizing_3/importance_transfer.h>
 #include <CGAL/Content_aware_resizing_3/protective_mesh.h>
 #include <CGAL/Content_aware_resizing_3/resizing_solver.h>
+#include <CGAL/Content_aware_resizing_3/symmetry.h>
 
 #include <functional>
 #include <memory>
@@ -48,6 +49,22 @@ struct Resizing_options {
   /// progressive steps of the one before, and a lower contrast: the last
   /// attempt uses the cube root of `contrast`
   int retries = 2;
+  /// symmetry relations of the model to keep (detected or the user's); an
+  /// empty list leaves symmetry to the content term alone
+  std::vector<Symmetry_relation> symmetries;
+  /// the paper's lambda3: weight of every relation in the symmetry term,
+  /// times its own `weight`
+  double symmetry_weight = 2;
+  /// build the protective mesh mirror-symmetric about every relation plane
+  /// that is a mid-plane of the model's box (within `mirror_tolerance`),
+  /// beyond the paper: the plane is then exact in the mesh, and a
+  /// symmetric model resizes symmetrically up to rounding
+  bool mirror_mesh = true;
+  /// how close a reflection must be to a mid-plane of the box for
+  /// `mirror_mesh`: its normal within this angle (radians) of the axis and
+  /// its plane within this fraction of the diagonal of the box centre (the
+  /// accuracy of `detect_symmetries()`); the relation is then snapped to it
+  double mirror_tolerance = 0.0087;
   /// progress messages (stage names); empty for silence
   std::function<void(const std::string&)> log;
 };
@@ -95,6 +112,9 @@ class Model_resizer {
   const Preparation_timings& timings() const;
   /// the model's bounding box (the target box is its scaled copy)
   const Axis_box& model_box() const;
+  /// the relations the solver keeps, as given or snapped to a mid-plane the
+  /// protective mesh is mirrored about
+  const std::vector<Symmetry_relation>& symmetries() const;
 
  private:
   struct Impl;

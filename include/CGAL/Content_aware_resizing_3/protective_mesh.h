@@ -31,6 +31,11 @@ struct Protective_mesh_options {
   /// growth of the element size with the distance to the model, as size per
   /// unit distance (the grading of the sizing field)
   double grading = 0.5;
+  /// axes `a` whose mid-plane `x_a = box centre` the mesh is made
+  /// mirror-symmetric about (the model's reflection planes): one part of the
+  /// box is meshed and reflected, so the images of a mesh vertex are mesh
+  /// vertices and a symmetric model and importance give a symmetric solve
+  std::array<bool, 3> mirror_axes{{false, false, false}};
 };
 
 /// \ingroup PkgContentAwareResizing3Ref
@@ -45,6 +50,9 @@ struct Protective_mesh {
   std::vector<unsigned char> box_faces;
   /// smallest dihedral angle over all tetrahedra, in degrees
   double min_dihedral_deg = 0;
+  /// for each axis the mesh is mirrored about (`mirror_axes`), the vertex at
+  /// the reflection of every vertex; empty for the other axes
+  std::array<std::vector<std::size_t>, 3> mirror_vertex;
 
   bool on_min_face(std::size_t v, int axis) const { return box_faces[v] >> (2 * axis) & 1; }
   bool on_max_face(std::size_t v, int axis) const { return box_faces[v] >> (2 * axis + 1) & 1; }

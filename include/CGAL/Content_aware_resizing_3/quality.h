@@ -7,6 +7,7 @@
 #ifndef CGAL_CONTENT_AWARE_RESIZING_3_QUALITY_H
 #define CGAL_CONTENT_AWARE_RESIZING_3_QUALITY_H
 
+#include <CGAL/Content_aware_resizing_3/symmetry.h>
 #include <CGAL/Content_aware_resizing_3/types.h>
 
 #include <array>
@@ -48,6 +49,20 @@ Vec3 extent_error(const std::vector<Vec3>& after, const Axis_box& target);
 /// to after, over the diagonal of their box before times the fitted scale
 double part_shape_error(const std::vector<Vec3>& before, const std::vector<Vec3>& after,
                         const std::vector<std::size_t>& vertices);
+
+/// pairs `{i, j}` of vertex ids with vertex `j` the vertex of `before`
+/// nearest to the image of vertex `i` under `relation`, for every `i` of
+/// `relation.support` (all vertices if it is empty) whose image has a vertex
+/// within `tolerance` (fraction of the diagonal of `before`)
+std::vector<std::array<std::size_t, 2>> symmetric_vertex_pairs(const std::vector<Vec3>& before,
+                                                               const Symmetry_relation& relation,
+                                                               double tolerance = 0.002);
+
+/// the reflection (or rigid) residual of DESIGN.md: RMS of `|T(a_i) - a_j|`
+/// over `pairs` of `after`, for the T of `relation`'s type fitted to them,
+/// over the diagonal of `after`'s bounding box
+double symmetry_residual(const std::vector<Vec3>& after, const Symmetry_relation& relation,
+                         const std::vector<std::array<std::size_t, 2>>& pairs);
 
 }  // namespace Content_aware_resizing_3
 }  // namespace CGAL

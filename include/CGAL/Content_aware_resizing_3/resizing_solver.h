@@ -8,6 +8,7 @@
 
 #include <CGAL/Content_aware_resizing_3/embedding.h>
 #include <CGAL/Content_aware_resizing_3/protective_mesh.h>
+#include <CGAL/Content_aware_resizing_3/symmetry.h>
 
 #include <array>
 #include <memory>
@@ -43,6 +44,10 @@ struct Solver_options {
   /// fit a rotation in the local step (similarity = scale x rotation);
   /// otherwise a pure scale, which suits axis-aligned resizing
   bool rotations = false;
+  /// weight of the frame alignment in the fit of a rigid symmetry (the
+  /// paper's kappa1, Eq. 3): 1 weighs the local deformation gradients at the
+  /// pairs like their positions' spread about their centroid
+  double frame_alignment = 1;
 };
 
 /// A soft constraint on one coordinate of an embedded point:
@@ -54,6 +59,37 @@ struct Point_constraint {
   std::array<double, 4> weights;        ///< barycentric weights
   int axis;
   double weight;
+};
+
+/// A point located in the protective mesh: the vertices of its tetrahedron
+/// and its barycentric weights.
+struct Embedded_point {
+  std::array<std::size_t, 4> vertices;
+  std::array<double, 4> weights;
+};
+
+/// \ingroup PkgContentAwareResizing3Ref
+/// A symmetry relation between embedded points, the paper's F_S term
+/// `weight / #pairs * sum |T(p) - q|^2`, T the best transformation of the
+/// relation's type for the current pairs.
+///
+/// The global step keeps the factorisation fixed: the part of T that acts
+/// within one coordinate (the diagonal of the rest transformation's linear
+/// part) is in the matrix, its affine part is an unknown of the solve, and
+/// the rest (what rotates the coordinates into each other) comes from the
+/// fit to the previous iterate (the local step). Relations whose linear part
+/// is diagonal (reflections in axis-aligned planes, translations) are thus
+/// exact in every solve; the others converge over iterations and
+/// progressive steps.
+struct Symmetry_constraint {
+  /// the type and the transformation relating the pairs at rest (its
+  /// `pairs` and `support` are not used)
+  Symmetry_relation relation;
+  /// `{p, q}` with q at the image of p at rest
+  std::vector<std::array<Embedded_point, 2>> pairs;
+  /// the relation's weight, relative like `Point_constraint::weight`: the
+  /// paper's lambda3 w_i
+  double weight = 2;
 };
 
 /// Outcome of one solve.
@@ -70,8 +106,9 @@ struct Solve_result {
 /// progressive step and every new target.
 ///
 /// What the factorisation depends on: the mesh, the importance and contrast,
-/// the options' energy and smoothness, and the set of constraints (points,
-/// axes, weights). A new target scale or new constraint values only
+/// the options' energy and smoothness, the set of constraints (points,
+/// axes, weights) and the symmetry relations (pairs, weights, and the rest
+/// transformations' linear parts). A new target scale or new constraint values only
 /// back-substitute; anything else needs a new solver.
 class Resizing_solver {
  public:
@@ -79,7 +116,8 @@ class Resizing_solver {
   /// content weight is 1 + (contrast - 1) x (mean importance of its vertices).
   Resizing_solver(const Protective_mesh& mesh, const std::vector<double>& importance,
                   double contrast, std::vector<Point_constraint> constraints,
-                  const Solver_options& options);
+                  const Solver_options& options,
+                  std::vector<Symmetry_constraint> symmetries = {});
   ~Resizing_solver();
   Resizing_solver(Resizing_solver&&) noexcept;
   Resizing_solver& operator=(Resizing_solver&&) noexcept;

@@ -1,0 +1,83 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Symmetry relations as data (the paper's section 4.3): a reflection or a
+// rigid motion with the point pairs on the model that it relates, and the
+// closed-form fits the resizing's local step needs (Mitra et al. 2007,
+// "Symmetrization"): the best plane or motion for a set of pairs, and the
+// symmetrised positions closest to the pairs.
+
+#ifndef CGAL_CONTENT_AWARE_RESIZING_3_SYMMETRY_H
+#define CGAL_CONTENT_AWARE_RESIZING_3_SYMMETRY_H
+
+#include <CGAL/Content_aware_resizing_3/types.h>
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Content_aware_resizing_3 {
+
+using Mat3 = std::array<Vec3, 3>;  ///< row-major 3x3 matrix
+
+/// \ingroup PkgContentAwareResizing3Ref
+enum class Symmetry_type { reflection, rigid };
+
+/// \ingroup PkgContentAwareResizing3Ref
+/// A symmetry of (part of) a model, in the model's coordinates.
+///
+/// A reflection maps `x` to `x + 2 (offset - normal . x) normal` (the plane
+/// `normal . x = offset`, `normal` of unit length); a rigid motion maps `x`
+/// to `rotation x + translation`. Each pair `{p, q}` holds two points on the
+/// model with `q` close to the image of `p`; resizing keeps every pair
+/// related by one (fitted) transformation of the same type.
+struct Symmetry_relation {
+  Symmetry_type type = Symmetry_type::reflection;
+  Vec3 normal{{1, 0, 0}};
+  double offset = 0;
+  Mat3 rotation{{{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}}};
+  Vec3 translation{{0, 0, 0}};
+  std::vector<std::array<Vec3, 2>> pairs;
+  /// model vertices on either side of the relation (sorted), for reports
+  std::vector<std::size_t> support;
+  /// relative weight of the relation in the symmetry term (the paper's w_i)
+  double weight = 1;
+};
+
+/// the image of `x` under `relation`'s transformation
+Vec3 image(const Symmetry_relation& relation, const Vec3& x);
+/// the inverse image (a reflection is its own inverse)
+Vec3 preimage(const Symmetry_relation& relation, const Vec3& x);
+
+/// @brief fits `relation`'s transformation (keeping its type) to `pairs`,
+/// minimising `sum |T(p) - q|^2` in closed form.
+///
+/// Reflection: with `u = q - p` and midpoints `m`, the energy is
+/// `sum |u|^2 - n^T (U - 4 M) n` for `U = sum u u^T` and `M` the scatter of
+/// the midpoints, so `n` is the top eigenvector of `U - 4 M` and `offset`
+/// the mean of `n . m`. Rigid: Kabsch; when `frames` is not empty it holds
+/// a 3x3 local frame `{C_p, C_q}` per pair (for example the deformation
+/// gradients there) and `kappa sum |R C_p - C_q|_F^2` joins the energy, the
+/// paper's frame alignment (its Eq. 3). Needs at least one pair (three not
+/// on a line for a rigid motion to be determined; fewer leave it partly
+/// arbitrary but still optimal).
+void fit_transformation(Symmetry_relation& relation,
+                        const std::vector<std::array<Vec3, 2>>& pairs,
+                        const std::vector<std::array<Mat3, 2>>& frames = {},
+                        double kappa = 0);
+
+/// the closest symmetric positions to `pair` under the transformation T:
+/// `p* = (p + T^-1(q)) / 2`, `q* = T(p*)`
+std::array<Vec3, 2> symmetrized_pair(const Symmetry_relation& relation,
+                                     const std::array<Vec3, 2>& pair);
+
+/// RMS of `|T(p) - q|` over `pairs` after fitting T (of `relation`'s type)
+/// to them: the reflection (or rigid) residual of DESIGN.md
+double symmetry_residual(const Symmetry_relation& relation,
+                         const std::vector<std::array<Vec3, 2>>& pairs);
+
+}  // namespace Content_aware_resizing_3
+}  // namespace CGAL
+
+#endif
