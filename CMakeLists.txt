@@ -34,6 +34,7 @@ add_library(content_aware_resizing_3
   src/resizing_solver.cpp
   src/quality.cpp
   src/symmetry.cpp
+  src/symmetry_detection.cpp
   src/model_resizer.cpp
   src/model_io.cpp
   src/surface_mesh_instantiation.cpp)

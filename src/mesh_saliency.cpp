@@ -103,12 +103,20 @@ struct Fit_sample {
   double x, y, z, slope_x, slope_y;
 };
 
-// |H| of the copy `v` at site `s`, from the quadric through the site fitted
-// to the positions and normal slopes of the `neighbor_sites` that have
-// copies facing like `v` (see mean_curvature()); `samples` is scratch space
-double fitted_curvature(const Sites& sites, const Surface_geometry& geometry, std::size_t s,
-                        std::size_t v, const std::vector<std::size_t>& neighbor_sites,
-                        std::vector<Fit_sample>& samples) {
+// The quadric z = 1/2 (a x^2 + 2 b x y + c y^2) + d x + e y fitted at a copy
+// of a site, in the frame (t1, t2, n) centred there, with lengths in units
+// of `h`, the mean neighbour distance (see mean_curvature()).
+struct Local_quadric {
+  Vec3 t1, t2, n;
+  double h, a, b, c;
+};
+
+// fits the quadric at the copy `v` of site `s` to the positions and normal
+// slopes of the `neighbor_sites` that have copies facing like `v`; false if
+// they are too few or leave it undetermined. `samples` is scratch space.
+bool fit_local_quadric(const Sites& sites, const Surface_geometry& geometry, std::size_t s,
+                       std::size_t v, const std::vector<std::size_t>& neighbor_sites,
+                       std::vector<Fit_sample>& samples, Local_quadric& quadric) {
   const Vec3 n = facing_normal(sites, s, geometry, geometry.vertex_normals[v]);
   // crossed with the axis n is farthest from, t1 is well defined
   const int k = std::abs(n[0]) < std::abs(n[1]) ? (std::abs(n[0]) < std::abs(n[2]) ? 0 : 2)
@@ -128,7 +136,7 @@ double fitted_curvature(const Sites& sites, const Surface_geometry& geometry, st
     samples.push_back({dot(p, t1), dot(p, t2), dot(p, n), -dot(m, t1) / m3, -dot(m, t2) / m3});
     mean_distance += std::sqrt(dot(p, p));
   }
-  if (samples.size() < std::size_t(min_fit_neighbors)) return 0;
+  if (samples.size() < std::size_t(min_fit_neighbors)) return false;
   // in units of the mean distance the position and slope equations weigh alike
   const double h = mean_distance / double(samples.size());
   // normal equations of the unknowns (a, b, c, d, e), upper triangle
@@ -151,7 +159,7 @@ double fitted_curvature(const Sites& sites, const Surface_geometry& geometry, st
   for (int r = 0; r < 5; ++r) largest = std::max(largest, matrix[r][r]);
   for (int r = 0; r < 5; ++r) {
     for (int j = 0; j < r; ++j) matrix[r][r] -= matrix[j][r] * matrix[j][r];
-    if (!(matrix[r][r] > 1e-10 * largest)) return 0;
+    if (!(matrix[r][r] > 1e-10 * largest)) return false;
     matrix[r][r] = std::sqrt(matrix[r][r]);
     for (int c = r + 1; c < 5; ++c) {
       for (int j = 0; j < r; ++j) matrix[r][c] -= matrix[j][r] * matrix[j][c];
@@ -168,12 +176,16 @@ double fitted_curvature(const Sites& sites, const Surface_geometry& geometry, st
     for (int j = r + 1; j < 5; ++j) solution[r] -= matrix[r][j] * solution[j];
     solution[r] /= matrix[r][r];
   }
-  return std::abs(solution[0] + solution[2]) / (2 * h);
+  quadric = {t1, t2, n, h, solution[0], solution[1], solution[2]};
+  return true;
 }
 
-std::vector<double> site_curvature(const Sites& sites, const Surface_geometry& geometry,
-                                   std::size_t n_points, int neighbors) {
-  std::vector<double> curvature(n_points, 0.0);
+// calls `f(v, quadric)` for every vertex with a normal whose local quadric
+// could be fitted to its `neighbors` nearest sites, in parallel (each vertex
+// once, so `f` may write to per-vertex slots)
+template <typename F>
+void for_each_local_quadric(const Sites& sites, const Surface_geometry& geometry, int neighbors,
+                            F&& f) {
   // only sites with a normal can be fitted to, so only they are searched
   std::vector<Point_3> tree_points;
   std::vector<std::size_t> tree_sites;
@@ -184,7 +196,7 @@ std::vector<double> site_curvature(const Sites& sites, const Surface_geometry& g
         tree_sites.push_back(s);
         break;
       }
-  if (tree_sites.empty()) return curvature;
+  if (tree_sites.empty()) return;
   const Index_point_map point_map{&tree_points};
   Knn_tree tree(boost::counting_iterator<std::size_t>(0),
                 boost::counting_iterator<std::size_t>(tree_points.size()), Knn_tree::Splitter(),
@@ -195,6 +207,7 @@ std::vector<double> site_curvature(const Sites& sites, const Surface_geometry& g
                     [&](const tbb::blocked_range<std::size_t>& range) {
                       std::vector<std::size_t> found_sites;
                       std::vector<Fit_sample> samples;
+                      Local_quadric quadric;
                       for (std::size_t i = range.begin(); i != range.end(); ++i) {
                         // one more than wanted: the site finds itself; the fit needs no order
                         const Knn_search search(tree, tree_points[i], unsigned(neighbors) + 1, 0,
@@ -205,12 +218,21 @@ std::vector<double> site_curvature(const Sites& sites, const Surface_geometry& g
                         const std::size_t s = tree_sites[i];
                         for (std::size_t k = sites.start[s]; k < sites.start[s + 1]; ++k) {
                           const std::size_t v = sites.member[k];
-                          if (!is_zero(geometry.vertex_normals[v]))
-                            curvature[v] =
-                                fitted_curvature(sites, geometry, s, v, found_sites, samples);
+                          if (!is_zero(geometry.vertex_normals[v]) &&
+                              fit_local_quadric(sites, geometry, s, v, found_sites, samples,
+                                                quadric))
+                            f(v, quadric);
                         }
                       }
                     });
+}
+
+std::vector<double> site_curvature(const Sites& sites, const Surface_geometry& geometry,
+                                   std::size_t n_points, int neighbors) {
+  std::vector<double> curvature(n_points, 0.0);
+  for_each_local_quadric(sites, geometry, neighbors, [&](std::size_t v, const Local_quadric& q) {
+    curvature[v] = std::abs(q.a + q.c) / (2 * q.h);
+  });
   return curvature;
 }
 
@@ -266,6 +288,42 @@ std::vector<double> mean_curvature(const std::vector<Vec3>& points,
     throw Input_error("curvature neighbours must be at least " + std::to_string(min_fit_neighbors));
   return site_curvature(make_sites(points, used), surface_geometry(points, triangles),
                         points.size(), neighbors);
+}
+
+Principal_curvatures principal_curvatures(const std::vector<Vec3>& points,
+                                          const std::vector<std::array<std::size_t, 3>>& triangles,
+                                          int neighbors) {
+  const std::vector<std::size_t> used = used_vertices(points, triangles);
+  if (neighbors < min_fit_neighbors)
+    throw Input_error("curvature neighbours must be at least " + std::to_string(min_fit_neighbors));
+  const std::size_t n = points.size();
+  Principal_curvatures result;
+  result.k1.assign(n, 0.0);
+  result.k2.assign(n, 0.0);
+  result.direction1.assign(n, Vec3{0, 0, 0});
+  result.direction2.assign(n, Vec3{0, 0, 0});
+  result.normal.assign(n, Vec3{0, 0, 0});
+  for_each_local_quadric(
+      make_sites(points, used), surface_geometry(points, triangles), neighbors,
+      [&](std::size_t v, const Local_quadric& q) {
+        // eigen-decomposition of the Hessian [[a, b], [b, c]]; the surface
+        // bends away from n where it is negative, hence the minus sign
+        const double half_trace = 0.5 * (q.a + q.c), half_gap = 0.5 * (q.a - q.c);
+        const double radius = std::hypot(half_gap, q.b);
+        const double low = half_trace - radius, high = half_trace + radius;
+        // direction of the eigenvalue `high` in (t1, t2): angle phi with tan 2 phi = 2b / (a - c)
+        const double phi = 0.5 * std::atan2(q.b, half_gap);
+        const Vec3 along_high{std::cos(phi) * q.t1[0] + std::sin(phi) * q.t2[0],
+                              std::cos(phi) * q.t1[1] + std::sin(phi) * q.t2[1],
+                              std::cos(phi) * q.t1[2] + std::sin(phi) * q.t2[2]};
+        const bool high_first = std::abs(high) >= std::abs(low);
+        result.k1[v] = -(high_first ? high : low) / q.h;
+        result.k2[v] = -(high_first ? low : high) / q.h;
+        result.direction1[v] = high_first ? along_high : cross(q.n, along_high);
+        result.direction2[v] = cross(q.n, result.direction1[v]);
+        result.normal[v] = q.n;
+      });
+  return result;
 }
 
 Mesh_saliency mesh_saliency(const std::vector<Vec3>& points,

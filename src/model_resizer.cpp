@@ -4,6 +4,8 @@
 #include <CGAL/Content_aware_resizing_3/mean_value_interpolation.h>
 #include <CGAL/Content_aware_resizing_3/model_resizer.h>
 
+#include <Eigen/Dense>
+
 #include <chrono>
 #include <cmath>
 
@@ -42,17 +44,124 @@ std::pair<Polygon_soup, std::vector<double>> sub_soup(
   return {soup, values};
 }
 
-// The axis whose mid-plane of `box` the reflection is, within the angle and
-// the distance (fraction of the diagonal) `tolerance`, or -1.
+// Makes a relation whose linear part is within the angle `tolerance` of a
+// diagonal one (a reflection in an axis-aligned plane, a half-turn about an
+// axis, a translation) exactly diagonal: the solver then keeps it exactly
+// in every solve, and a new target is still a precomputed step.
+void snap_to_axes(Symmetry_relation& r, double tolerance) {
+  if (r.type == Symmetry_type::reflection) {
+    for (int a = 0; a < 3; ++a)
+      if (std::acos(std::min(1.0, std::abs(r.normal[a]))) <= tolerance) {
+        const double sign = r.normal[a] < 0 ? -1 : 1;
+        r.normal = {0, 0, 0};
+        r.normal[a] = sign;
+      }
+    return;
+  }
+  Mat3 diagonal{};
+  double trace = 0;  // of diagonal^T rotation
+  for (int a = 0; a < 3; ++a) {
+    diagonal[a][a] = r.rotation[a][a] < 0 ? -1 : 1;
+    trace += diagonal[a][a] * r.rotation[a][a];
+  }
+  const double det = diagonal[0][0] * diagonal[1][1] * diagonal[2][2];
+  if (det > 0 && std::acos(std::clamp((trace - 1) / 2, -1.0, 1.0)) <= tolerance)
+    r.rotation = diagonal;
+}
+
+// The axis whose mid-plane of `box` the (axis-aligned) reflection is, within
+// the distance `tolerance` (fraction of the diagonal), or -1.
 int mid_plane_axis(const Symmetry_relation& r, const Axis_box& box, double tolerance) {
   if (r.type != Symmetry_type::reflection) return -1;
-  for (int a = 0; a < 3; ++a) {
-    const double sign = r.normal[a] < 0 ? -1 : 1;
-    if (std::acos(std::min(1.0, sign * r.normal[a])) <= tolerance &&
-        std::abs(sign * r.offset - box.center(a)) <= tolerance * box.diagonal())
+  for (int a = 0; a < 3; ++a)
+    if (std::abs(r.normal[a]) == 1 &&
+        std::abs(r.normal[a] * r.offset - box.center(a)) <= tolerance * box.diagonal())
       return a;
-  }
   return -1;
+}
+
+// A relation as the affine map x -> L x + b.
+struct Affine_map {
+  Eigen::Matrix3d L;
+  Eigen::Vector3d b;
+};
+
+Affine_map affine_map(const Symmetry_relation& r) {
+  if (r.type == Symmetry_type::rigid) {
+    Eigen::Matrix3d R;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) R(i, j) = r.rotation[i][j];
+    return {R, Eigen::Vector3d(r.translation[0], r.translation[1], r.translation[2])};
+  }
+  const Eigen::Vector3d n(r.normal[0], r.normal[1], r.normal[2]);
+  return {Eigen::Matrix3d::Identity() - 2 * n * n.transpose(), 2 * r.offset * n};
+}
+
+// M T M for the reflection M in the plane x_axis = plane: the relation the
+// mirror image of a relation's pairs obeys, with those pairs.
+Symmetry_relation mirrored_relation(const Symmetry_relation& r, int axis, double plane) {
+  auto mirror = [&](Vec3 p) {
+    p[axis] = 2 * plane - p[axis];
+    return p;
+  };
+  Symmetry_relation m = r;
+  if (r.type == Symmetry_type::reflection) {
+    m.normal[axis] = -m.normal[axis];
+    const Vec3 on_plane = mirror({r.offset * r.normal[0], r.offset * r.normal[1],
+                                  r.offset * r.normal[2]});
+    m.offset = m.normal[0] * on_plane[0] + m.normal[1] * on_plane[1] + m.normal[2] * on_plane[2];
+  } else {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) m.rotation[i][j] *= (i == axis) == (j == axis) ? 1 : -1;
+    m.translation = mirror(image(r, mirror({0, 0, 0})));
+  }
+  for (auto& [p, q] : m.pairs) {
+    p = mirror(p);
+    q = mirror(q);
+  }
+  m.support.clear();
+  return m;
+}
+
+// 0 if `a` and `b` are the same map, 1 if `b` is `a`'s inverse, -1 if
+// neither: linear parts equal, affine parts within `tolerance`.
+int same_or_inverse(const Symmetry_relation& a, const Symmetry_relation& b, double tolerance) {
+  if (a.type != b.type) return -1;
+  const Affine_map f = affine_map(a), g = affine_map(b);
+  if ((f.L - g.L).norm() <= 1e-9 && (f.b - g.b).norm() <= tolerance) return 0;
+  const Eigen::Matrix3d inverse = f.L.transpose();
+  if ((inverse - g.L).norm() <= 1e-9 && (-inverse * f.b - g.b).norm() <= tolerance) return 1;
+  return -1;
+}
+
+// Makes the relations, with their pairs, invariant under the mirrors of a
+// mirrored protective mesh: each relation's mirrored pairs join the
+// relation they obey (itself, its inverse with the pairs swapped, or
+// another detected one), or a new relation. Otherwise the symmetry term
+// alone would break the mesh's symmetry (boeing: 9e-4 of the diagonal
+// instead of 1e-4; bench/RESULTS.md).
+void close_under_mirrors(std::vector<Symmetry_relation>& relations,
+                         const std::array<bool, 3>& axes, const Axis_box& box) {
+  const double tolerance = 0.002 * box.diagonal();
+  for (int a = 0; a < 3; ++a) {
+    if (!axes[a]) continue;
+    const std::size_t count = relations.size();
+    for (std::size_t k = 0; k < count; ++k) {
+      Symmetry_relation m = mirrored_relation(relations[k], a, box.center(a));
+      auto joined = relations.end();
+      int relation = -1;
+      for (auto it = relations.begin(); it != relations.end() && relation < 0; ++it)
+        if ((relation = same_or_inverse(m, *it, tolerance)) >= 0) joined = it;
+      if (relation < 0) {
+        relations.push_back(std::move(m));
+        continue;
+      }
+      for (auto [p, q] : m.pairs) {
+        if (relation == 1) std::swap(p, q);
+        joined->pairs.push_back({p, q});
+      }
+    }
+  }
 }
 
 }  // namespace
@@ -126,15 +235,16 @@ Model_resizer::Model_resizer(const std::vector<Vec3>& points,
   if (!(m.options.symmetry_weight >= 0) || !std::isfinite(m.options.symmetry_weight))
     throw Input_error("the symmetry weight must be finite and non-negative");
   m.symmetries = m.options.symmetries;
-  if (m.options.mirror_mesh)
-    for (Symmetry_relation& r : m.symmetries) {
-      const int a = mid_plane_axis(r, m.model_box, m.options.mirror_tolerance);
-      if (a < 0) continue;
-      m.options.protective_mesh.mirror_axes[a] = true;
-      r.normal = {0, 0, 0};
-      r.normal[a] = 1;
-      r.offset = m.model_box.center(a);
-    }
+  for (Symmetry_relation& r : m.symmetries) {
+    snap_to_axes(r, m.options.axis_tolerance);
+    const int a = mid_plane_axis(r, m.model_box, m.options.axis_tolerance);
+    if (a < 0 || !m.options.mirror_mesh) continue;
+    m.options.protective_mesh.mirror_axes[a] = true;
+    r.normal = {0, 0, 0};
+    r.normal[a] = 1;
+    r.offset = m.model_box.center(a);
+  }
+  close_under_mirrors(m.symmetries, m.options.protective_mesh.mirror_axes, m.model_box);
 
   Polygon_soup soup{points, {}};
   for (const auto& t : triangles) soup.polygons.push_back({t[0], t[1], t[2]});

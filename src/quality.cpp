@@ -1,6 +1,5 @@
 // Copyright (c) 2026 The Content_aware_resizing_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include <CGAL/Content_aware_resizing_3/internal/point_grid.h>
 #include <CGAL/Content_aware_resizing_3/quality.h>
 
 #include <Eigen/Dense>
@@ -105,32 +104,16 @@ double part_shape_error(const std::vector<Vec3>& before, const std::vector<Vec3>
   return rms / (bounding_box(region).diagonal() * scale);
 }
 
-std::vector<std::array<std::size_t, 2>> symmetric_vertex_pairs(const std::vector<Vec3>& before,
-                                                               const Symmetry_relation& relation,
-                                                               double tolerance) {
-  std::vector<std::array<std::size_t, 2>> pairs;
-  if (before.empty()) return pairs;
-  const double radius = tolerance * bounding_box(before).diagonal();
-  const internal::Point_grid grid(before, std::max(radius, 1e-300));
-  std::vector<std::size_t> slots;
-  std::vector<double> d2;
-  auto pair_vertex = [&](std::size_t i) {
-    const std::size_t found = grid.ball(image(relation, before[i]), radius, slots, d2);
-    if (found == 0) return;
-    const std::size_t nearest = std::size_t(std::min_element(d2.begin(), d2.begin() + found) - d2.begin());
-    pairs.push_back({i, grid.id[slots[nearest]]});
-  };
-  if (relation.support.empty())
-    for (std::size_t i = 0; i < before.size(); ++i) pair_vertex(i);
-  else
-    for (std::size_t i : relation.support) pair_vertex(i);
-  return pairs;
-}
-
-double symmetry_residual(const std::vector<Vec3>& after, const Symmetry_relation& relation,
-                         const std::vector<std::array<std::size_t, 2>>& pairs) {
+double symmetry_residual(const std::vector<Vec3>& after,
+                         const std::vector<std::array<std::size_t, 3>>& triangles,
+                         const Symmetry_relation& relation, const std::vector<Surface_pair>& pairs) {
   std::vector<std::array<Vec3, 2>> positions;
-  for (const auto& [i, j] : pairs) positions.push_back({after[i], after[j]});
+  for (const Surface_pair& pair : pairs) {
+    Vec3 s{0, 0, 0};
+    for (int k = 0; k < 3; ++k)
+      for (int a = 0; a < 3; ++a) s[a] += pair.weights[k] * after[triangles[pair.triangle][k]][a];
+    positions.push_back({after[pair.vertex], s});
+  }
   return symmetry_residual(relation, positions) / bounding_box(after).diagonal();
 }
 

@@ -98,6 +98,16 @@ std::array<Vec3, 2> symmetrized_pair(const Symmetry_relation& relation,
   return {to_vec3(p), image(relation, to_vec3(p))};
 }
 
+void weight_by_importance(std::vector<Symmetry_relation>& relations,
+                          const std::vector<double>& importance) {
+  for (Symmetry_relation& r : relations) {
+    if (r.support.empty()) continue;
+    double sum = 0;
+    for (std::size_t v : r.support) sum += importance.at(v);
+    r.weight = sum / double(r.support.size());
+  }
+}
+
 double symmetry_residual(const Symmetry_relation& relation,
                          const std::vector<std::array<Vec3, 2>>& pairs) {
   if (pairs.empty()) return 0;

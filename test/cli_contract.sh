@@ -28,7 +28,9 @@ for key in '"input"' '"vertices"' '"faces"' '"components": 4' '"protective_mesh"
            '"importance"' '"tetmesh"' '"embed"' '"transfer"' \
            '"factor"' '"solve"' '"interpolate"' '"write"' '"total"' '"quality"' '"min_det_J"' \
            '"inverted_tets": 0' '"bbox_error"' '"important_anisotropy_mean"' \
-           '"important_anisotropy_max"' '"naive_important_anisotropy_mean"'; do
+           '"important_anisotropy_max"' '"naive_important_anisotropy_mean"' '"symmetries"' \
+           '"type": "reflection"' '"residual_result"' '"residual_naive"' '"symmetry"' \
+           '"protective_mesh_mirrored_about": \["x", "y"\]'; do
   check "report has $key" grep -q "$key" rep/report.json
 done
 check "input unchanged" cmp -s barbell.off barbell.orig
@@ -37,6 +39,14 @@ check "paper energy runs" test $? -eq 0
 check "same number of vertex lines" test "$(head -2 paper.off | tail -1)" = "$(head -2 barbell.off | tail -1)"
 check "faces kept exactly" cmp -s <(tail -n 6896 paper.off) <(tail -n 6896 barbell.off)
 check "report has importance.ply" grep -q "property float importance" rep/importance.ply
+
+# --- the user's symmetries, without detection
+"$CAR_RESIZE" barbell.off -o sym.off --scale 1.5 1 1 "${spheres[@]}" --tets 8000 --symmetry none \
+  --reflect 1,0,0,0 --rigid-pair sphere:-1,0,0.45,0.36 sphere:1,0,0.45,0.36 --report symrep --quiet
+check "user symmetries run" test $? -eq 0
+check "user relations reported" test "$(grep -c '"origin": "user"' symrep/report.json)" -eq 2
+check "no detected relation with --symmetry none" test -z "$(grep -l '"origin": "detected"' symrep/report.json || true)"
+check "user rigid pair reported" grep -q '"type": "rigid"' symrep/report.json
 
 # --- automatic importance, and the analysis alone
 "$CAR_RESIZE" barbell.off -o auto.off --scale 1.5 1 1 --tets 8000 --report autorep --quiet
@@ -47,6 +57,7 @@ check "analyze exit code: $(cat err.txt)" test $? -eq 0
 for key in '"saliency"' '"vulnerability"' '"fraction_above_half"' '"timings_s"'; do
   check "analysis report has $key" grep -q "$key" ana/report.json
 done
+check "analysis reports symmetries" grep -q '"type": "reflection"' ana/report.json
 check "analysis writes no resizing" test -z "$(grep -l '"quality"' ana/report.json || true)"
 check "importance.ply has every vertex" grep -q "element vertex 3456" ana/importance.ply
 check "importance.ply has colours" grep -q "property uchar red" ana/importance.ply
@@ -100,6 +111,14 @@ bad "user, no region"   barbell.off -o out.off --scale 1 1 1 --importance user
 bad "zero weights"      barbell.off -o out.off --scale 1 1 1 --importance-weights 0,0
 bad "one weight"        barbell.off -o out.off --scale 1 1 1 --importance-weights 1
 bad "bad transfer"      barbell.off -o out.off --scale 1 1 1 --transfer magic
+bad "bad symmetry mode" barbell.off -o out.off --scale 1 1 1 --symmetry magic
+bad "zero plane normal" barbell.off -o out.off --scale 1 1 1 --reflect 0,0,0,1
+bad "plane, 3 numbers"  barbell.off -o out.off --scale 1 1 1 --reflect 1,0,0
+bad "plane off model"   barbell.off -o out.off --scale 1 1 1 --reflect 1,0,0,40
+bad "rigid pair, one spec" barbell.off -o out.off --scale 1 1 1 --rigid-pair component:1
+bad "rigid pair, empty" barbell.off -o out.off --scale 1 1 1 --rigid-pair component:1 sphere:50,50,50,1
+bad "rigid pair, not congruent" barbell.off -o out.off --scale 1 1 1 --rigid-pair component:0 component:1
+bad "bad symmetry weight" barbell.off -o out.off --scale 1 1 1 --symmetry-weight -1
 bad "analyze no report" barbell.off --analyze
 bad "analyze and -o"    barbell.off --analyze --report r2 -o out.off
 printf 'OFF\n4 1 0\n0 0 0\n1e200 0 0\n0 1e200 0\n0 0 1e200\n3 0 1 2\n' > huge.off
@@ -117,7 +136,7 @@ bad "missing out dir"   barbell.off -o nodir/out.off --scale 1 1 1
 # --- no valid result: a fold that survives every retry exits 1, writes nothing
 rm -f out.off
 "$CAR_RESIZE" barbell.off -o out.off --scale 0.05 20 1 "${spheres[@]}" --contrast 1000000 \
-  --tets 2000 --quiet 2>err.txt
+  --tets 2000 --symmetry none --quiet 2>err.txt
 rc=$?
 check "fold-over: exit 1 (got $rc)" test $rc -eq 1
 check "fold-over: one line naming it" grep -q "inverted" err.txt

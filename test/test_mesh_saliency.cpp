@@ -145,6 +145,45 @@ TEST(MeanCurvature, CylinderIsOneOverTwiceItsRadius) {
   EXPECT_GT(checked, 8000);
 }
 
+TEST(PrincipalCurvatures, SphereHasEqualCurvaturesOneOverItsRadius) {
+  const double radius = 2;
+  const CAR::Polygon_soup sphere = CAR::make_icosphere({1, 2, 3}, radius, 4);
+  const auto triangles = triangles_of(sphere);
+  const CAR::Principal_curvatures pc = CAR::principal_curvatures(sphere.points, triangles);
+  const std::vector<double> h = CAR::mean_curvature(sphere.points, triangles);
+  for (std::size_t v = 0; v < sphere.points.size(); ++v) {
+    ASSERT_NEAR(pc.k1[v] * radius, 1, 0.05) << "vertex " << v;
+    ASSERT_NEAR(pc.k2[v] * radius, 1, 0.05) << "vertex " << v;
+    ASSERT_GE(std::abs(pc.k1[v]), std::abs(pc.k2[v]));
+    // the same fit as mean_curvature(), bit for bit up to the summation order
+    ASSERT_NEAR(std::abs(pc.k1[v] + pc.k2[v]) / 2, h[v], 1e-12) << "vertex " << v;
+    const CAR::Vec3 &n = pc.normal[v], &p = sphere.points[v];
+    const CAR::Vec3 radial{(p[0] - 1) / radius, (p[1] - 2) / radius, (p[2] - 3) / radius};
+    ASSERT_GT(n[0] * radial[0] + n[1] * radial[1] + n[2] * radial[2], 0.999);
+  }
+}
+
+TEST(PrincipalCurvatures, CylinderBendsAroundItsAxisOnly) {
+  const double radius = 0.5;
+  const CAR::Polygon_soup cylinder = CAR::make_cylinder({0, 0, 0}, 2, radius, 1, 128, 81);
+  const CAR::Principal_curvatures pc =
+      CAR::principal_curvatures(cylinder.points, triangles_of(cylinder));
+  int checked = 0;
+  for (std::size_t v = 0; v < cylinder.points.size(); ++v) {
+    const CAR::Vec3& p = cylinder.points[v];
+    if (std::abs(p[2]) > 0.8 || std::hypot(p[0], p[1]) < 0.9 * radius) continue;
+    EXPECT_NEAR(radius * pc.k1[v], 1, 0.01) << "vertex " << v;
+    EXPECT_NEAR(radius * pc.k2[v], 0, 0.01) << "vertex " << v;
+    // k1 around the axis (tangent to the circle), k2 along it
+    const CAR::Vec3 around{-p[1] / radius, p[0] / radius, 0};
+    const CAR::Vec3 &d1 = pc.direction1[v], &d2 = pc.direction2[v];
+    EXPECT_GT(std::abs(d1[0] * around[0] + d1[1] * around[1]), 0.999) << "vertex " << v;
+    EXPECT_GT(std::abs(d2[2]), 0.999) << "vertex " << v;
+    ++checked;
+  }
+  EXPECT_GT(checked, 8000);
+}
+
 TEST(MeshSaliency, GaussianBumpIsTheMostSalient) {
   // a bump of width w = 0.1 (its height falls below 1% of the peak at 3w) on
   // a plane of 201 x 201 vertices; measured: the top 1% lie within 0.153 of

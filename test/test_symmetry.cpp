@@ -8,6 +8,7 @@
 #include <CGAL/Content_aware_resizing_3/quality.h>
 #include <CGAL/Content_aware_resizing_3/scene_generator.h>
 #include <CGAL/Content_aware_resizing_3/symmetry.h>
+#include <CGAL/Content_aware_resizing_3/symmetry_detection.h>
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -183,14 +184,14 @@ class Barbell_symmetry : public ::testing::Test {
     for (std::size_t v : scene.important_vertices()) importance[v] = 1;
     triangles = CAR::triangulate_polygons(scene.soup).triangles;
   }
-  // the relation with every vertex paired to the nearest vertex to its image
+  // the relation with every vertex paired to the surface point at its image
   CAR::Symmetry_relation with_pairs(CAR::Symmetry_relation r) const {
-    for (const auto& [i, j] : CAR::symmetric_vertex_pairs(scene.soup.points, r))
-      r.pairs.push_back({scene.soup.points[i], scene.soup.points[j]});
+    CAR::find_symmetric_pairs(scene.soup.points, triangles, r, 0.002, false, 100000);
     return r;
   }
   double residual(const std::vector<CAR::Vec3>& after, const CAR::Symmetry_relation& r) const {
-    return CAR::symmetry_residual(after, r, CAR::symmetric_vertex_pairs(scene.soup.points, r));
+    return CAR::symmetry_residual(after, triangles, r,
+                                  CAR::symmetric_surface_pairs(scene.soup.points, triangles, r));
   }
   CAR::Scene scene;
   std::vector<double> importance;

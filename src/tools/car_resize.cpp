@@ -7,6 +7,7 @@
 #include <CGAL/Content_aware_resizing_3/model_io.h>
 #include <CGAL/Content_aware_resizing_3/model_resizer.h>
 #include <CGAL/Content_aware_resizing_3/quality.h>
+#include <CGAL/Content_aware_resizing_3/symmetry_detection.h>
 #include <tbb/global_control.h>
 
 #include <chrono>
@@ -33,6 +34,79 @@ bool same_file(const std::string& a, const std::string& b) {
   std::error_code ec;
   if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
   return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
+}
+
+// Relations whose images lie within this fraction of the diagonal of the
+// surface count as pairs (the user's planes, and the measures of the report).
+constexpr double symmetry_tolerance = 0.005;
+// Pairs kept per user relation: enough to fix a plane or motion, few
+// enough to keep the symmetry rows a small part of the system.
+constexpr std::size_t pairs_per_relation = 2000;
+
+// The relations to keep: the user's (weight 1), then the detected ones,
+// weighted by the importance of their support.
+std::vector<CAR::Symmetry_relation> model_symmetries(
+    const CAR::cli::Options& o, const CAR::Polygon_soup& soup,
+    const std::vector<std::array<std::size_t, 3>>& triangles,
+    const std::vector<std::size_t>& component, std::size_t components,
+    const std::vector<double>& importance) {
+  std::vector<CAR::Symmetry_relation> relations;
+  for (const auto& plane : o.reflections) {
+    CAR::Symmetry_relation r;
+    const double length = std::hypot(plane[0], plane[1], plane[2]);
+    r.normal = {plane[0] / length, plane[1] / length, plane[2] / length};
+    r.offset = plane[3] / length;
+    CAR::find_symmetric_pairs(soup.points, triangles, r, symmetry_tolerance, false,
+                              pairs_per_relation);
+    if (r.pairs.empty())
+      throw CAR::Input_error("--reflect: no vertex has its mirror image on the model");
+    relations.push_back(std::move(r));
+  }
+  for (const auto& [a, b] : o.rigid_pairs)
+    relations.push_back(CAR::fit_rigid_pair(soup.points,
+                                            CAR::cli::select_region(a, soup, component, components),
+                                            CAR::cli::select_region(b, soup, component, components)));
+  if (o.detect_symmetry) {
+    auto detected = CAR::detect_symmetries(soup.points, triangles);
+    CAR::weight_by_importance(detected, importance);
+    for (auto& r : detected) relations.push_back(std::move(r));
+  }
+  return relations;
+}
+
+// The report's list of relations, in the input's coordinates, with the
+// residual of the pairs before (and, given a result, after and under naive
+// scaling), over the diagonal.
+CAR::cli::Json symmetry_report(const std::vector<CAR::Symmetry_relation>& relations,
+                               std::size_t user_relations, const std::vector<CAR::Vec3>& input,
+                               const std::vector<std::array<std::size_t, 3>>& triangles,
+                               const std::vector<CAR::Vec3>* result, const CAR::Vec3& scale) {
+  using CAR::cli::Json;
+  Json list = Json::array();
+  for (std::size_t k = 0; k < relations.size(); ++k) {
+    const CAR::Symmetry_relation& r = relations[k];
+    Json entry = Json::object();
+    if (r.type == CAR::Symmetry_type::reflection) {
+      entry.set("type", "reflection").set("normal", r.normal).set("offset", r.offset);
+    } else {
+      Json rotation = Json::array();
+      for (const CAR::Vec3& row : r.rotation) rotation.push(Json(row));
+      entry.set("type", "rigid").set("rotation", rotation).set("translation", r.translation);
+    }
+    entry.set("pairs", r.pairs.size())
+        .set("weight", r.weight)
+        .set("support_vertices", r.support.size())
+        .set("origin", k < user_relations ? "user" : "detected");
+    const auto pairs = CAR::symmetric_surface_pairs(input, triangles, r, symmetry_tolerance);
+    entry.set("residual_input", CAR::symmetry_residual(input, triangles, r, pairs));
+    if (result) {
+      entry.set("residual_result", CAR::symmetry_residual(*result, triangles, r, pairs));
+      entry.set("residual_naive",
+                CAR::symmetry_residual(CAR::naive_scaling(input, scale), triangles, r, pairs));
+    }
+    list.push(entry);
+  }
+  return list;
 }
 
 // The report's quality block: the result and the naive scaling, measured alike.
@@ -185,6 +259,12 @@ int run(const CAR::cli::Options& o) {
       o.have_scale ? std::optional<CAR::Vec3>(o.scale) : std::nullopt;
   const CAR::Model_importance importance = CAR::compute_model_importance(
       soup.points, faces.triangles, analysis_scale, user, o.importance);
+  if (o.detect_symmetry) log("detecting symmetry");
+  t0 = Clock::now();
+  const auto symmetries =
+      model_symmetries(o, soup, faces.triangles, component, components, importance.importance);
+  const double symmetry_seconds = seconds_since(t0);
+  const std::size_t user_relations = o.reflections.size() + o.rigid_pairs.size();
 
   using CAR::cli::Json;
   Json report = Json::object();
@@ -200,7 +280,8 @@ int run(const CAR::cli::Options& o) {
   Json timings = Json::object()
                      .set("read", read_seconds)
                      .set("saliency", importance.saliency_seconds)
-                     .set("vulnerability", importance.vulnerability_seconds);
+                     .set("vulnerability", importance.vulnerability_seconds)
+                     .set("symmetry", symmetry_seconds);
   // written last, so that a failed run leaves no report
   const auto write_report = [&] {
     if (o.report_dir.empty()) return;
@@ -214,6 +295,10 @@ int run(const CAR::cli::Options& o) {
     CAR::cli::write_text_file(files[2], report.dump() + "\n");
   };
   if (o.analyze) {
+    if (!o.report_dir.empty())
+      report.set("symmetries",
+                 symmetry_report(symmetries, user_relations, soup.points, faces.triangles,
+                                 nullptr, o.scale));
     write_report();
     log("done");
     return EXIT_SUCCESS;
@@ -221,6 +306,7 @@ int run(const CAR::cli::Options& o) {
 
   CAR::Resizing_options options = o.resizing;
   options.log = log;
+  options.symmetries = symmetries;
   const CAR::Model_resizer resizer(soup.points, faces.triangles, importance.importance, options);
   const CAR::Resizing_result result = resizer.resize(o.scale);
 
@@ -258,6 +344,13 @@ int run(const CAR::cli::Options& o) {
         .set("write", write_seconds);
     report.set("quality", quality_report(soup, result.points, importance.importance, o.scale,
                                          resizer.model_box().scaled(o.scale), result));
+    report.set("symmetries",
+               symmetry_report(symmetries, user_relations, soup.points, faces.triangles,
+                               &result.points, o.scale));
+    Json mirrored = Json::array();
+    for (int a = 0; a < 3; ++a)
+      if (!pm.mirror_vertex[a].empty()) mirrored.push(Json(std::string(1, "xyz"[a])));
+    report.set("protective_mesh_mirrored_about", mirrored);
   }
   write_report();
   log("done");

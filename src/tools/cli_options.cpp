@@ -44,14 +44,15 @@ long parse_integer(const std::string& text, const std::string& what, long low, l
 
 }  // namespace
 
-Region_spec parse_region_spec(const std::string& text) {
-  const std::string what = "--important " + text;
+Region_spec parse_region_spec(const std::string& text, const std::string& flag) {
+  const std::string what = flag + " " + text;
   const auto colon = text.find(':');
   if (colon == std::string::npos)
     throw Input_error(what + ": expected box:, sphere:, ids: or component:");
   const std::string kind = text.substr(0, colon), rest = text.substr(colon + 1);
   Region_spec spec;
   spec.text = text;
+  spec.flag = flag;
   if (kind == "box") {
     spec.kind = Region_spec::Kind::box;
     spec.numbers = parse_numbers(rest, 6, what);
@@ -79,7 +80,7 @@ Region_spec parse_region_spec(const std::string& text) {
 std::vector<std::size_t> select_region(const Region_spec& spec, const Polygon_soup& soup,
                                        const std::vector<std::size_t>& component,
                                        std::size_t number_of_components) {
-  const std::string what = "--important " + spec.text;
+  const std::string what = spec.flag + " " + spec.text;
   std::vector<std::size_t> selected;
   const auto& n = spec.numbers;
   switch (spec.kind) {
@@ -175,6 +176,23 @@ Options parse_command_line(int argc, const char* const* argv) {
         o.resizing.transfer = Importance_transfer::neighbourhood;
       else
         throw Input_error("--transfer: '" + t + "' (expected mean-value, paper or neighbourhood)");
+    } else if (arg == "--symmetry") {
+      const std::string mode = value(i, arg);
+      if (mode != "auto" && mode != "none")
+        throw Input_error("--symmetry: '" + mode + "' (expected auto or none)");
+      o.detect_symmetry = mode == "auto";
+    } else if (arg == "--reflect") {
+      const auto p = parse_numbers(value(i, arg), 4, arg);
+      if (!(std::hypot(p[0], p[1], p[2]) > 0))
+        throw Input_error("--reflect: the normal NX,NY,NZ must not be zero");
+      o.reflections.push_back({p[0], p[1], p[2], p[3]});
+    } else if (arg == "--rigid-pair") {
+      const std::string a = value(i, arg), b = value(i, arg);
+      o.rigid_pairs.push_back({parse_region_spec(a, arg), parse_region_spec(b, arg)});
+    } else if (arg == "--symmetry-weight") {
+      o.resizing.symmetry_weight = parse_number(value(i, arg), arg);
+      if (!(o.resizing.symmetry_weight >= 0) || o.resizing.symmetry_weight > 1e6)
+        throw Input_error("--symmetry-weight: must lie in [0, 1e6]");
     } else if (arg == "--analyze") {
       o.analyze = true;
     } else if (arg == "--contrast") {
@@ -257,6 +275,16 @@ options:
                      saliency, or vulnerability; regions add to any of them
   --importance-weights WS,WV
                      weights of saliency and vulnerability in auto (0.1,0.9)
+  --symmetry M       auto (default): detect reflections and rigid motions
+                     between parts (Mitra et al. 2006) and keep them while
+                     resizing; none: only the relations given below
+  --reflect NX,NY,NZ,D
+                     keep the model symmetric about the plane n . x = d
+                     (input coordinates; repeatable)
+  --rigid-pair SPEC_A SPEC_B
+                     keep two congruent regions (SPEC as for --important)
+                     related by one rigid motion (repeatable)
+  --symmetry-weight W  weight of the symmetry term, the paper's lambda3 (2)
   --analyze          compute the importance and write the report, no resizing
                      (vulnerability for --scale if given, else for any axis)
   --transfer T       how importance reaches the tetrahedra: mean-value
@@ -275,7 +303,8 @@ options:
   --rotations        fit rotations in the local step (for parts that turn)
   --energy E         similarity (default) or paper (the paper's literal
                      energy, which reproduces naive scaling)
-  --report DIR       write DIR/report.json (sizes, timings, quality) and
+  --report DIR       write DIR/report.json (sizes, timings, quality,
+                     symmetries) and
                      DIR/importance.ply (per-vertex importance, saliency,
                      vulnerability as properties and colours)
   --threads N        worker threads (default: all cores)
@@ -289,6 +318,8 @@ examples:
   car_resize data/barbell.off -o barbell_wide.off --scale 1.5 1 1 --report report
   car_resize data/barbell.off -o barbell_wide.off --scale 1.5 1 1 \
       --important sphere:-1,0,0.45,0.36 --important sphere:1,0,0.45,0.36
+  car_resize car.off -o car_long.off --scale 1.4 1 1 --symmetry none \
+      --reflect 0,1,0,0 --rigid-pair component:2 component:3
   car_resize bunny.off --analyze --report bunny_analysis
 )";
 }

@@ -24,11 +24,12 @@ namespace cli {
 struct Region_spec {
   enum class Kind { box, sphere, ids, component } kind;
   std::string text;             ///< as given, for messages
+  std::string flag;             ///< the option that gave it, for messages
   std::vector<double> numbers;  ///< box corners, sphere centre and radius, or K
   std::string file;             ///< for ids
 };
 
-Region_spec parse_region_spec(const std::string& text);
+Region_spec parse_region_spec(const std::string& text, const std::string& flag = "--important");
 
 /// vertices selected by `spec`; throws Input_error if none is
 std::vector<std::size_t> select_region(const Region_spec& spec, const Polygon_soup& soup,
@@ -44,6 +45,12 @@ struct Options {
   Importance_options importance;
   bool analyze = false;  ///< analysis and report only, no resizing
   Resizing_options resizing;
+  /// detect symmetries (`--symmetry auto`, the default) besides the user's
+  bool detect_symmetry = true;
+  /// `--reflect NX,NY,NZ,D`: planes n . x = d of the input
+  std::vector<std::array<double, 4>> reflections;
+  /// `--rigid-pair SPEC_A SPEC_B`: congruent regions
+  std::vector<std::array<Region_spec, 2>> rigid_pairs;
   int threads = 0;  ///< 0: all cores
   bool quiet = false;
   bool help = false;

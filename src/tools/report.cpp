@@ -54,6 +54,17 @@ Json Json::object() {
   return j;
 }
 
+Json Json::array() {
+  Json j;
+  j.m_kind = Kind::array;
+  return j;
+}
+
+Json& Json::push(Json value) {
+  m_items.push_back(std::move(value));
+  return *this;
+}
+
 Json& Json::set(const std::string& key, Json value) {
   for (std::size_t i = 0; i < m_keys.size(); ++i)
     if (m_keys[i] == key) {

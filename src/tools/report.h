@@ -27,6 +27,9 @@ class Json {
   Json(const char* s) : Json(std::string(s)) {}
   Json(const Vec3& v);
   static Json object();
+  static Json array();
+  /// appends an item to an array
+  Json& push(Json value);
   /// adds (or replaces) a member; keeps insertion order
   Json& set(const std::string& key, Json value);
   std::string dump(int indent = 0) const;

@@ -77,6 +77,41 @@ std::vector<double> mean_curvature(const std::vector<Vec3>& points,
                                    int neighbors = 16);
 
 /// \ingroup PkgContentAwareResizing3Ref
+/// The output of `principal_curvatures()`, one entry per point.
+struct Principal_curvatures {
+  /// the principal curvatures, `|k1| >= |k2|`, signed with respect to
+  /// `normal`: positive where the surface bends away from it (a sphere with
+  /// outward normals of radius `r` has `k1 = k2 = 1 / r`)
+  std::vector<double> k1, k2;
+  /// unit tangent directions of `k1` and `k2`, `direction2 = normal x
+  /// direction1`; the sign of `direction1` is arbitrary, and at umbilic
+  /// points (`k1 = k2`) so is its orientation in the tangent plane
+  std::vector<Vec3> direction1, direction2;
+  /// the unit normal of the fit (the vertex's, see `mean_curvature()`)
+  std::vector<Vec3> normal;
+};
+
+/// \ingroup PkgContentAwareResizing3Ref
+/// @brief estimates the principal curvatures and directions at every vertex
+/// of the triangle soup (`points`, `triangles`) from the quadric fit of
+/// `mean_curvature()`.
+///
+/// With the fitted quadric's Hessian `[[a, b], [b, c]]` (in the frame
+/// `(t1, t2, n_v)`, lengths in units of the mean neighbour distance `h`),
+/// the principal curvatures are minus its eigenvalues divided by `h` and the
+/// directions its eigenvectors, so that `|k1 + k2| / 2` is exactly the
+/// `|H|` that `mean_curvature()` returns. Unlike `|H|` the curvatures are
+/// signed: their sign follows the orientation of the triangles, and is only
+/// meaningful where that is consistent. Vertices that `mean_curvature()`
+/// gives 0 get zero curvatures, directions and normal. Runs in parallel;
+/// the result does not depend on the number of threads.
+///
+/// @pre as for `mean_curvature()`.
+Principal_curvatures principal_curvatures(const std::vector<Vec3>& points,
+                                          const std::vector<std::array<std::size_t, 3>>& triangles,
+                                          int neighbors = 16);
+
+/// \ingroup PkgContentAwareResizing3Ref
 /// The output of `mesh_saliency()`, one value per point.
 struct Mesh_saliency {
   std::vector<double> curvature;  ///< `|H|`, as `mean_curvature()` gives it

@@ -56,15 +56,17 @@ struct Resizing_options {
   /// times its own `weight`
   double symmetry_weight = 2;
   /// build the protective mesh mirror-symmetric about every relation plane
-  /// that is a mid-plane of the model's box (within `mirror_tolerance`),
+  /// that is a mid-plane of the model's box (within `axis_tolerance`),
   /// beyond the paper: the plane is then exact in the mesh, and a
   /// symmetric model resizes symmetrically up to rounding
   bool mirror_mesh = true;
-  /// how close a reflection must be to a mid-plane of the box for
-  /// `mirror_mesh`: its normal within this angle (radians) of the axis and
-  /// its plane within this fraction of the diagonal of the box centre (the
-  /// accuracy of `detect_symmetries()`); the relation is then snapped to it
-  double mirror_tolerance = 0.0087;
+  /// relations within this angle (radians; 0.5 degree, the accuracy asked of
+  /// `detect_symmetries()`) of an axis-aligned one (a reflection in an
+  /// axis-aligned plane, a half-turn about an axis, a translation) are
+  /// snapped to it, which the solver keeps exactly; a reflection whose plane
+  /// is then also within this fraction of the diagonal of the box centre is
+  /// snapped to the mid-plane for `mirror_mesh`
+  double axis_tolerance = 0.0087;
   /// progress messages (stage names); empty for silence
   std::function<void(const std::string&)> log;
 };

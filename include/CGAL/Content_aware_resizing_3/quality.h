@@ -50,19 +50,16 @@ Vec3 extent_error(const std::vector<Vec3>& after, const Axis_box& target);
 double part_shape_error(const std::vector<Vec3>& before, const std::vector<Vec3>& after,
                         const std::vector<std::size_t>& vertices);
 
-/// pairs `{i, j}` of vertex ids with vertex `j` the vertex of `before`
-/// nearest to the image of vertex `i` under `relation`, for every `i` of
-/// `relation.support` (all vertices if it is empty) whose image has a vertex
-/// within `tolerance` (fraction of the diagonal of `before`)
-std::vector<std::array<std::size_t, 2>> symmetric_vertex_pairs(const std::vector<Vec3>& before,
-                                                               const Symmetry_relation& relation,
-                                                               double tolerance = 0.002);
-
-/// the reflection (or rigid) residual of DESIGN.md: RMS of `|T(a_i) - a_j|`
-/// over `pairs` of `after`, for the T of `relation`'s type fitted to them,
-/// over the diagonal of `after`'s bounding box
-double symmetry_residual(const std::vector<Vec3>& after, const Symmetry_relation& relation,
-                         const std::vector<std::array<std::size_t, 2>>& pairs);
+/// the reflection (or rigid) residual of DESIGN.md: RMS of `|T(a_v) - a_s|`
+/// over the `pairs` (`symmetric_surface_pairs()`) of the model `after`
+/// (vertex `v`, surface point `s` moved with its triangle), for the T of
+/// `relation`'s type fitted to them, over the diagonal of `after`'s box.
+/// DESIGN.md pairs each vertex with the vertex nearest its image; a surface
+/// point instead leaves no floor of the vertex spacing on meshes whose two
+/// sides are tessellated differently.
+double symmetry_residual(const std::vector<Vec3>& after,
+                         const std::vector<std::array<std::size_t, 3>>& triangles,
+                         const Symmetry_relation& relation, const std::vector<Surface_pair>& pairs);
 
 }  // namespace Content_aware_resizing_3
 }  // namespace CGAL

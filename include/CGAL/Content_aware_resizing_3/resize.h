@@ -11,6 +11,7 @@
 #include <CGAL/Content_aware_resizing_3/internal/named_parameters.h>
 #include <CGAL/Content_aware_resizing_3/model_importance.h>
 #include <CGAL/Content_aware_resizing_3/model_resizer.h>
+#include <CGAL/Content_aware_resizing_3/symmetry_detection.h>
 #include <CGAL/property_map.h>
 
 #include <memory>
@@ -35,6 +36,10 @@ namespace Content_aware_resizing_3 {
 ///   importance alone if `importance_map` is given, otherwise the automatic
 ///   importance (saliency and vulnerability, `compute_model_importance()`)
 /// - `resizing_options`: a `Resizing_options` (default: its defaults)
+/// - `symmetries`: a `std::vector<Symmetry_relation>`, the symmetries to keep
+///   (default: `resizing_options`' if it has any, else those
+///   `detect_symmetries()` finds, weighted by `weight_by_importance()`; an
+///   empty vector here keeps none)
 ///
 /// Vulnerability depends on the stretch: the constructor without
 /// `analysis_scale` measures it for a stretch along any axis, so that one
@@ -70,7 +75,7 @@ class Resizer {
     if (user_given) default_importance.source = Importance_source::user;
     const Importance_options importance_options =
         choose_parameter(get_parameter(np, internal_np::importance_options), default_importance);
-    const Resizing_options options =
+    Resizing_options options =
         choose_parameter(get_parameter(np, internal_np::resizing_options), Resizing_options());
 
     const auto arrays = internal::mesh_arrays(mesh, internal::vertex_point_map_of(mesh, np));
@@ -79,6 +84,13 @@ class Resizer {
       for (vertex_descriptor v : arrays.vertices) user.push_back(double(get(user_map, v)));
     m_importance = compute_model_importance(arrays.points, arrays.triangles, analysis_scale, user,
                                             importance_options);
+    if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters,
+                                                          internal_np::symmetries_t>::value) {
+      options.symmetries = get_parameter(np, internal_np::symmetries);
+    } else if (options.symmetries.empty()) {
+      options.symmetries = detect_symmetries(arrays.points, arrays.triangles);
+      weight_by_importance(options.symmetries, m_importance.importance);
+    }
     m_resizer = std::make_unique<Model_resizer>(arrays.points, arrays.triangles,
                                                 m_importance.importance, options);
   }

@@ -45,6 +45,15 @@ struct Symmetry_relation {
   double weight = 1;
 };
 
+/// A vertex of a model and a point of its surface (a triangle and
+/// barycentric weights) at the vertex's image under a relation: a pair that
+/// moves with the model whatever its tessellation.
+struct Surface_pair {
+  std::size_t vertex;
+  std::size_t triangle;
+  std::array<double, 3> weights;
+};
+
 /// the image of `x` under `relation`'s transformation
 Vec3 image(const Symmetry_relation& relation, const Vec3& x);
 /// the inverse image (a reflection is its own inverse)
@@ -71,6 +80,13 @@ void fit_transformation(Symmetry_relation& relation,
 /// `p* = (p + T^-1(q)) / 2`, `q* = T(p*)`
 std::array<Vec3, 2> symmetrized_pair(const Symmetry_relation& relation,
                                      const std::array<Vec3, 2>& pair);
+
+/// sets the weight of every relation to the mean of `importance` (one value
+/// per model vertex) over its support, the paper's w_i (its section 4.6):
+/// relations between important parts count, those within space that is
+/// meant to stretch give way. A relation without support keeps its weight.
+void weight_by_importance(std::vector<Symmetry_relation>& relations,
+                          const std::vector<double>& importance);
 
 /// RMS of `|T(p) - q|` over `pairs` after fitting T (of `relation`'s type)
 /// to them: the reflection (or rigid) residual of DESIGN.md

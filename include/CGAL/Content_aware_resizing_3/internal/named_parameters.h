@@ -27,6 +27,7 @@ namespace internal_np {
 enum importance_map_t { importance_map };
 enum resizing_options_t { resizing_options };
 enum importance_options_t { importance_options };
+enum symmetries_t { symmetries };
 }  // namespace internal_np
 
 namespace parameters {
@@ -48,6 +49,8 @@ CAR3_NAMED_PARAMETER(importance_map)
 CAR3_NAMED_PARAMETER(resizing_options)
 /// an `Importance_options`
 CAR3_NAMED_PARAMETER(importance_options)
+/// a `std::vector<Symmetry_relation>`: the symmetries to keep
+CAR3_NAMED_PARAMETER(symmetries)
 
 #undef CAR3_NAMED_PARAMETER
 

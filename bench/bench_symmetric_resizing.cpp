@@ -1,0 +1,124 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// What the symmetry term and the mirrored protective mesh keep: the
+// residual of every detected relation (DESIGN.md, "How a result is judged")
+// after resizing with automatic importance, without symmetry, with the term
+// alone and with the term and the mirrored mesh, next to the input's own
+// residual and naive scaling; and what it costs in protection and time.
+// Markdown rows for bench/RESULTS.md.
+//   bench_symmetric_resizing MODEL|barbell|car|table SX SY SZ [TETS [unweighted]]
+// (unweighted: every relation with weight 1, not its support's mean importance)
+#include <CGAL/Content_aware_resizing_3/model_importance.h>
+#include <CGAL/Content_aware_resizing_3/model_io.h>
+#include <CGAL/Content_aware_resizing_3/model_resizer.h>
+#include <CGAL/Content_aware_resizing_3/quality.h>
+#include <CGAL/Content_aware_resizing_3/scene_generator.h>
+#include <CGAL/Content_aware_resizing_3/symmetry_detection.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace CAR = CGAL::Content_aware_resizing_3;
+
+namespace {
+
+CAR::Polygon_soup load(const std::string& name) {
+  if (name == "barbell") return CAR::make_barbell().soup;
+  if (name == "car") return CAR::make_car().soup;
+  if (name == "table") return CAR::make_table_with_vase().soup;
+  return CAR::read_model(name);
+}
+
+std::string describe(const CAR::Symmetry_relation& r) {
+  char text[160];
+  if (r.type == CAR::Symmetry_type::reflection)
+    std::snprintf(text, sizeof text, "reflection n=(%.3f,%.3f,%.3f) d=%.3f", r.normal[0],
+                  r.normal[1], r.normal[2], r.offset);
+  else
+    std::snprintf(text, sizeof text, "rigid t=(%.3f,%.3f,%.3f)", r.translation[0],
+                  r.translation[1], r.translation[2]);
+  return text;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 5) {
+    std::fprintf(stderr, "usage: bench_symmetric_resizing MODEL|barbell|car|table SX SY SZ [TETS]\n");
+    return 2;
+  }
+  try {
+    const CAR::Polygon_soup soup = load(argv[1]);
+    const CAR::Vec3 scale{std::atof(argv[2]), std::atof(argv[3]), std::atof(argv[4])};
+    const std::size_t tets = argc > 5 ? std::size_t(std::atol(argv[5])) : 30000;
+    const auto triangles = CAR::triangulate_polygons(soup).triangles;
+    const auto importance =
+        CAR::compute_model_importance(soup.points, triangles, scale, {}, {}).importance;
+    const auto t0 = std::chrono::steady_clock::now();
+    auto relations = CAR::detect_symmetries(soup.points, triangles);
+    if (!(argc > 6 && std::string(argv[6]) == "unweighted"))
+      CAR::weight_by_importance(relations, importance);
+    const double detect_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("%s at %g %g %g, %zu tets aimed at: %zu relations detected in %.2f s\n", argv[1],
+                scale[0], scale[1], scale[2], tets, relations.size(), detect_seconds);
+
+    struct Variant {
+      const char* name;
+      bool symmetry, mirror;
+    };
+    const Variant variants[] = {{"no symmetry", false, false},
+                                {"term only", true, false},
+                                {"term + mirrored mesh", true, true}};
+    std::vector<std::vector<double>> residuals;
+    std::printf("\n| variant | important anisotropy / naive | solve ms | mirrored axes |\n|---|---|---|---|\n");
+    const auto naive = CAR::naive_scaling(soup.points, scale);
+    std::vector<bool> important(triangles.size());
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+      important[t] = importance[triangles[t][0]] >= 0.5;
+    const double naive_anisotropy =
+        CAR::summarize_anisotropy(soup.points, triangles,
+                                  CAR::face_anisotropy(soup.points, naive, triangles), important)
+            .mean;
+    for (const Variant& v : variants) {
+      CAR::Resizing_options options;
+      options.protective_mesh.target_tets = tets;
+      if (v.symmetry) options.symmetries = relations;
+      options.mirror_mesh = v.mirror;
+      const CAR::Model_resizer resizer(soup.points, triangles, importance, options);
+      const auto result = resizer.resize(scale);
+      const double anisotropy =
+          CAR::summarize_anisotropy(soup.points, triangles,
+                                    CAR::face_anisotropy(soup.points, result.points, triangles),
+                                    important)
+              .mean;
+      std::string axes;
+      for (int a = 0; a < 3; ++a)
+        if (!resizer.protective_mesh().mirror_vertex[a].empty()) axes += "xyz"[a];
+      std::printf("| %s | %.4f / %.4f (%.1fx) | %.1f | %s |\n", v.name, anisotropy,
+                  naive_anisotropy, naive_anisotropy / anisotropy, 1e3 * result.mesh.solve_seconds,
+                  axes.empty() ? "-" : axes.c_str());
+      residuals.emplace_back();
+      for (const auto& r : relations)
+        residuals.back().push_back(CAR::symmetry_residual(
+            result.points, triangles, r, CAR::symmetric_surface_pairs(soup.points, triangles, r)));
+    }
+    std::printf("\nResidual of each relation over the diagonal:\n\n"
+                "| relation | pairs | input | naive | no symmetry | term only | term + mirror |\n"
+                "|---|---|---|---|---|---|---|\n");
+    for (std::size_t k = 0; k < relations.size(); ++k) {
+      const auto& r = relations[k];
+      const auto pairs = CAR::symmetric_surface_pairs(soup.points, triangles, r);
+      std::printf("| %s | %zu | %.2e | %.2e | %.2e | %.2e | %.2e |\n", describe(r).c_str(),
+                  pairs.size(), CAR::symmetry_residual(soup.points, triangles, r, pairs),
+                  CAR::symmetry_residual(naive, triangles, r, pairs), residuals[0][k], residuals[1][k],
+                  residuals[2][k]);
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_symmetric_resizing: %s\n", e.what());
+    return 1;
+  }
+}
