@@ -207,6 +207,8 @@ struct Resizing_solver::Impl {
   double constraint_scale = 1;  // turns relative constraint weights into absolute ones
   double factor_seconds = 0;
 
+  // per relation and pair, a value for the row of each axis
+  using Symmetry_values = std::vector<std::vector<Eigen::Vector3d>>;
   // the symmetry term: rest linear maps, and the tetrahedra of the pairs
   // (for the deformation gradients the rigid fit aligns)
   struct Symmetry_data {
@@ -216,8 +218,12 @@ struct Resizing_solver::Impl {
     std::array<bool, 3> free_affine;  // is the affine part an unknown on this axis
   };
   std::vector<Symmetry_data> symmetries;
-  // per relation and pair, the value of each axis' row (local step)
-  using Symmetry_values = std::vector<std::vector<Eigen::Vector3d>>;
+  // T(p) - q at rest: the term keeps a pair's asymmetry as it was (scaled
+  // with the box), so that an approximate symmetry is preserved, not forced.
+  // For T the rest map (the first step) and for the T the local step fits
+  // to the rest positions (the later steps), so that both leave a unit
+  // target in place.
+  Symmetry_values rest_asymmetry, fitted_rest_asymmetry;
 
   // One system per coordinate. Its unknowns are the free mesh vertices and
   // the symmetries' affine parts, numbered after the mesh vertices.
@@ -266,7 +272,15 @@ struct Resizing_solver::Impl {
       if (!d.rest_linear.isDiagonal(1e-12)) return false;
     return true;
   }
-  Symmetry_values symmetry_values(const std::vector<Vec3>& x) const;
+  Symmetry_values symmetry_values(const std::vector<Vec3>& x, const Vec3& scale) const;
+  Symmetry_relation fitted_relation(const Symmetry_data& d, const std::vector<Vec3>& x,
+                                    std::vector<std::array<Vec3, 2>>& positions) const;
+  Symmetry_values asymmetry(const std::vector<Symmetry_relation>& relations) const;
+  void add_symmetry_rhs(int c, const Symmetry_values& values, Eigen::VectorXd& full) const {
+    for_each_symmetry_row(c, [&](std::size_t r, std::size_t k, const auto& row, double w) {
+      for (const auto& [i, a] : row) full(Eigen::Index(i)) += w * a * values[r][k](c);
+    });
+  }
 
   /// coordinate c of every vertex fixed on a face of `box` normal to c
   Eigen::VectorXd face_values(int c, const Axis_box& box) const {
@@ -278,7 +292,9 @@ struct Resizing_solver::Impl {
   }
   // The first global step has uniform targets s0 I, so its solution is
   // s0 * by_uniform_scale + by_box_centre + box_scale * by_box_scale per
-  // coordinate: precomputed once, it makes that step three axpys.
+  // coordinate (the last with the rest asymmetry of diagonal symmetries,
+  // which scales with the box): precomputed once, it makes that step three
+  // axpys.
   struct First_step_basis {
     Eigen::VectorXd by_uniform_scale, by_box_centre, by_box_scale;
   };
@@ -399,49 +415,80 @@ void Resizing_solver::Impl::prepare_symmetries(const std::vector<Symmetry_constr
       d.free_affine[c] = k.relation.type == Symmetry_type::rigid || k.relation.normal[c] != 0;
     symmetries.push_back(std::move(d));
   }
+  std::vector<Symmetry_relation> rest, fitted;
+  std::vector<std::array<Vec3, 2>> positions;
+  for (const Symmetry_data& d : symmetries) {
+    rest.push_back(d.constraint.relation);
+    fitted.push_back(fitted_relation(d, mesh.points, positions));
+  }
+  rest_asymmetry = asymmetry(rest);
+  fitted_rest_asymmetry = asymmetry(fitted);
+}
+
+Resizing_solver::Impl::Symmetry_values Resizing_solver::Impl::asymmetry(
+    const std::vector<Symmetry_relation>& relations) const {
+  Symmetry_values values(symmetries.size());
+  for (std::size_t r = 0; r < symmetries.size(); ++r)
+    for (const auto& [p, q] : symmetries[r].constraint.pairs)
+      values[r].push_back(vec(image(relations[r], to_vec3(embedded_position(p, mesh.points)))) -
+                          embedded_position(q, mesh.points));
+  return values;
+}
+
+// The relation of `d`'s type fitted to its pairs at `x` (set in
+// `positions`), with the rigid ones' frames, the deformation gradients at
+// the pairs, aligned as the paper's Eq. 3 asks.
+Symmetry_relation Resizing_solver::Impl::fitted_relation(
+    const Symmetry_data& d, const std::vector<Vec3>& x,
+    std::vector<std::array<Vec3, 2>>& positions) const {
+  const auto& pairs = d.constraint.pairs;
+  positions.resize(pairs.size());
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+    positions[k] = {to_vec3(embedded_position(pairs[k][0], x)),
+                    to_vec3(embedded_position(pairs[k][1], x))};
+  Symmetry_relation fitted = d.constraint.relation;
+  std::vector<std::array<Mat3, 2>> frames;
+  double kappa = 0;
+  if (fitted.type == Symmetry_type::rigid && options.frame_alignment > 0) {
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (const auto& [p, q] : positions) centroid += vec(p);
+    centroid /= double(positions.size());
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      kappa += (vec(positions[k][0]) - centroid).squaredNorm();
+      // the frame at p is J_p, the one at q is J_q R_rest (q's rest frame is
+      // p's rotated)
+      frames.push_back(
+          {to_mat3(deformation_gradient(d.pair_gradients[k][0], pairs[k][0].vertices, x)),
+           to_mat3(deformation_gradient(d.pair_gradients[k][1], pairs[k][1].vertices, x) *
+                   d.rest_linear)});
+    }
+    kappa *= options.frame_alignment / double(pairs.size());
+  }
+  fit_transformation(fitted, positions, frames, kappa);
+  return fitted;
 }
 
 // The local step of the symmetry term: fit each relation to its pairs in
-// `x` (with the rigid ones' frames, the deformation gradients at the pairs,
-// as the paper's Eq. 3), then the values of its rows: what the fitted map
-// adds to the rest map's diagonal, and the affine part where it is fixed.
+// `x`, then the values of its rows: what the fitted map adds to the rest
+// map's diagonal, the affine part where it is fixed, and the rest asymmetry.
 Resizing_solver::Impl::Symmetry_values Resizing_solver::Impl::symmetry_values(
-    const std::vector<Vec3>& x) const {
+    const std::vector<Vec3>& x, const Vec3& scale) const {
   Symmetry_values values(symmetries.size());
+  std::vector<std::array<Vec3, 2>> positions;
   for (std::size_t r = 0; r < symmetries.size(); ++r) {
     const Symmetry_data& d = symmetries[r];
     const auto& pairs = d.constraint.pairs;
-    std::vector<std::array<Vec3, 2>> positions(pairs.size());
-    for (std::size_t k = 0; k < pairs.size(); ++k)
-      positions[k] = {to_vec3(embedded_position(pairs[k][0], x)),
-                      to_vec3(embedded_position(pairs[k][1], x))};
-    Symmetry_relation fitted = d.constraint.relation;
-    std::vector<std::array<Mat3, 2>> frames;
-    double kappa = 0;
-    if (fitted.type == Symmetry_type::rigid && options.frame_alignment > 0) {
-      Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-      for (const auto& [p, q] : positions) centroid += vec(p);
-      centroid /= double(positions.size());
-      for (std::size_t k = 0; k < pairs.size(); ++k) {
-        kappa += (vec(positions[k][0]) - centroid).squaredNorm();
-        // the frame at p is J_p, the one at q is J_q R_rest (q's rest frame is
-        // p's rotated)
-        frames.push_back(
-            {to_mat3(deformation_gradient(d.pair_gradients[k][0], pairs[k][0].vertices, x)),
-             to_mat3(deformation_gradient(d.pair_gradients[k][1], pairs[k][1].vertices, x) *
-                 d.rest_linear)});
-      }
-      kappa *= options.frame_alignment / double(pairs.size());
-    }
-    fit_transformation(fitted, positions, frames, kappa);
+    const Symmetry_relation fitted = fitted_relation(d, x, positions);
     Eigen::Matrix3d mixing = linear_part(fitted);
     mixing -= Eigen::Matrix3d(d.rest_linear.diagonal().asDiagonal());
     const Eigen::Vector3d affine = affine_part(fitted);
     values[r].resize(pairs.size());
     for (std::size_t k = 0; k < pairs.size(); ++k) {
       Eigen::Vector3d v = -(mixing * vec(positions[k][0]));
-      for (int c = 0; c < 3; ++c)
+      for (int c = 0; c < 3; ++c) {
         if (!d.free_affine[c]) v(c) -= affine(c);
+        v(c) += scale[c] * fitted_rest_asymmetry[r][k](c);
+      }
       values[r][k] = v;
     }
   }
@@ -458,7 +505,10 @@ void Resizing_solver::Impl::precompute_first_step() {
     const Eigen::VectorXd offset = face_values(c, mesh.box) - centre;
     first_step[c].by_uniform_scale = s.factor->solve(s.free_part(content_rhs(c, identity)));
     first_step[c].by_box_centre = s.factor->solve(Eigen::VectorXd(-(s.free_fixed * centre)));
-    first_step[c].by_box_scale = s.factor->solve(Eigen::VectorXd(-(s.free_fixed * offset)));
+    Eigen::VectorXd asymmetry = Eigen::VectorXd::Zero(Eigen::Index(s.unknowns));
+    add_symmetry_rhs(c, rest_asymmetry, asymmetry);
+    first_step[c].by_box_scale =
+        s.factor->solve(Eigen::VectorXd(s.free_part(asymmetry) - s.free_fixed * offset));
   }
 }
 
@@ -504,10 +554,7 @@ void Resizing_solver::Impl::global_step(const Vec3& scale, const std::vector<dou
         for (int i = 0; i < 4; ++i)
           full(Eigen::Index(constraints[k].vertices[i])) +=
               constraints[k].weight * constraint_scale * constraints[k].weights[i] * values[k];
-    if (!symmetry.empty())
-      for_each_symmetry_row(c, [&](std::size_t r, std::size_t k, const auto& row, double w) {
-        for (const auto& [i, a] : row) full(Eigen::Index(i)) += w * a * symmetry[r][k](c);
-      });
+    if (!symmetry.empty()) add_symmetry_rhs(c, symmetry, full);
     const Eigen::VectorXd fixed = face_values(c, target_box);
     const Eigen::VectorXd rhs = s.free_part(full) - s.free_fixed * fixed;
     const Eigen::VectorXd solution = s.factor->solve(rhs);
@@ -589,15 +636,17 @@ Solve_result Resizing_solver::solve(const Vec3& scale,
           }
           std::fill(targets.begin(), targets.end(), s0 * Eigen::Matrix3d::Identity());
           // symmetries that mix coordinates are first fitted to the naive
-          // scaling; for the others the rest values (0) are exact
-          Impl::Symmetry_values symmetry;
+          // scaling; the others keep their rest maps and asymmetry
+          Impl::Symmetry_values symmetry = m.rest_asymmetry;
+          for (auto& relation : symmetry)
+            for (Eigen::Vector3d& v : relation) v = v.cwiseProduct(vec(s));
           if (!m.symmetries_are_diagonal()) {
             const Axis_box box = m.mesh.box.scaled(s);
             std::vector<Vec3> naive = x;
             for (Vec3& p : naive)
               for (int c = 0; c < 3; ++c)
                 p[c] = box.center(c) + s[c] * (p[c] - m.mesh.box.center(c));
-            symmetry = m.symmetry_values(naive);
+            symmetry = m.symmetry_values(naive, s);
           }
           m.global_step(s, values, targets, symmetry, x);
           continue;
@@ -606,7 +655,7 @@ Solve_result Resizing_solver::solve(const Vec3& scale,
           targets[t] = closest_similarity(deformation_gradient(m.gradients[t], m.mesh.tets[t], x),
                                           m.options.rotations, smallest_scale);
         });
-        m.global_step(s, values, targets, m.symmetry_values(x), x);
+        m.global_step(s, values, targets, m.symmetry_values(x, s), x);
       }
     }
   }

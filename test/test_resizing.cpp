@@ -14,9 +14,9 @@
 #include <CGAL/Surface_mesh.h>
 #include <gtest/gtest.h>
 
+#include "cgal_sample_data.h"
+
 #include <algorithm>
-#include <cstdlib>
-#include <filesystem>
 
 namespace CAR = CGAL::Content_aware_resizing_3;
 
@@ -305,12 +305,7 @@ TEST(Resizing, TableWithVaseKeepsTheVase) {
 
 TEST(Resizing, RealMultiComponentModelFromCgalData) {
   // blobby_3cc.off: three components, from Debian's libcgal-demo
-  const std::string folder = std::string(CAR3_TEST_TMP_DIR) + "/cgal_data";
-  std::filesystem::create_directories(folder);
-  const std::string command = "tar -xzf '" + std::string(CAR3_CGAL_DATA_ARCHIVE) + "' -C '" +
-                              folder + "' data/meshes/blobby_3cc.off";
-  ASSERT_EQ(std::system(command.c_str()), 0) << "needs libcgal-demo: " << CAR3_CGAL_DATA_ARCHIVE;
-  const CAR::Polygon_soup soup = CAR::read_model(folder + "/data/meshes/blobby_3cc.off");
+  const CAR::Polygon_soup soup = car3_test::cgal_sample_model("blobby_3cc.off");
   std::size_t components = 0;
   const auto component = CAR::connected_components(soup, &components);
   ASSERT_EQ(components, 3u);

@@ -4,6 +4,7 @@
 // Symmetry relations: the closed-form fits against constructed pairs, the
 // mirrored protective mesh, and the symmetry term of the resizing on the
 // barbell, whose symmetries are known by construction.
+#include <CGAL/Content_aware_resizing_3/model_importance.h>
 #include <CGAL/Content_aware_resizing_3/model_resizer.h>
 #include <CGAL/Content_aware_resizing_3/quality.h>
 #include <CGAL/Content_aware_resizing_3/scene_generator.h>
@@ -15,6 +16,8 @@
 
 #include <cmath>
 #include <random>
+
+#include "cgal_sample_data.h"
 
 namespace CAR = CGAL::Content_aware_resizing_3;
 
@@ -268,6 +271,69 @@ TEST_F(Barbell_symmetry, ARigidRelationKeepsTheSpheresCongruent) {
   std::cout << "barbell 1.5 1.2 1, rigid residual / diagonal: " << before << " without, "
             << after << " with the symmetry term\n";
   EXPECT_LT(after, 0.5 * before);
+}
+
+}  // namespace
+
+namespace {
+
+// A real multi-component model (boeing.off, 122 components): its detected
+// plane y = 0 is a mid-plane, so the mesh is mirrored, and the detected
+// relations are closed under the mirror so that none breaks it.
+TEST(RealModelSymmetry, BoeingKeepsItsPlaneWithTheDetectedRelations) {
+  const CAR::Polygon_soup soup = car3_test::cgal_sample_model("boeing.off");
+  const auto triangles = CAR::triangulate_polygons(soup).triangles;
+  const CAR::Vec3 scale{1, 1.3, 1};
+  const auto importance =
+      CAR::compute_model_importance(soup.points, triangles, scale, {}, {}).importance;
+  auto relations = CAR::detect_symmetries(soup.points, triangles);
+  CAR::weight_by_importance(relations, importance);
+  ASSERT_FALSE(relations.empty());
+  const CAR::Symmetry_relation plane = relations.front();
+  ASSERT_EQ(plane.type, CAR::Symmetry_type::reflection);
+  ASSERT_GT(std::abs(plane.normal[1]), 0.999);
+  const auto pairs = CAR::symmetric_surface_pairs(soup.points, triangles, plane);
+
+  CAR::Resizing_options options;
+  options.protective_mesh.target_tets = 15000;
+  const CAR::Model_resizer without(soup.points, triangles, importance, options);
+  options.symmetries = relations;
+  const CAR::Model_resizer with(soup.points, triangles, importance, options);
+  EXPECT_FALSE(with.protective_mesh().mirror_vertex[1].empty());
+  const double input = CAR::symmetry_residual(soup.points, triangles, plane, pairs);
+  const double before = CAR::symmetry_residual(without.resize(scale).points, triangles, plane, pairs);
+  const double after = CAR::symmetry_residual(with.resize(scale).points, triangles, plane, pairs);
+  std::cout << "boeing 1 1.3 1, reflection residual / diagonal: input " << input << ", "
+            << before << " without, " << after << " with the detected symmetries\n";
+  EXPECT_LE(after, 1e-4);
+  EXPECT_LT(after, 0.1 * before);
+}
+
+}  // namespace
+
+namespace {
+
+// The term keeps each pair's asymmetry as it was: with every relation the
+// car's detection gives (partial and approximate ones too), a unit target
+// leaves the model where it is.
+TEST(SymmetryTerm, AUnitTargetLeavesTheModelInPlace) {
+  const CAR::Scene car = CAR::make_car();
+  const auto triangles = CAR::triangulate_polygons(car.soup).triangles;
+  std::vector<double> importance(car.soup.points.size(), 0);
+  for (std::size_t v : car.important_vertices()) importance[v] = 1;
+  CAR::Resizing_options options;
+  options.protective_mesh.target_tets = 8000;
+  options.symmetries = CAR::detect_symmetries(car.soup.points, triangles);
+  ASSERT_GT(options.symmetries.size(), 3u);
+  for (int iterations : {1, 3}) {
+    options.solver.iterations = iterations;
+    const CAR::Model_resizer resizer(car.soup.points, triangles, importance, options);
+    const auto result = resizer.resize({1, 1, 1});
+    double largest = 0;
+    for (std::size_t v = 0; v < car.soup.points.size(); ++v)
+      largest = std::max(largest, distance(result.points[v], car.soup.points[v]));
+    EXPECT_LT(largest, 1e-9 * resizer.model_box().diagonal()) << iterations << " iterations";
+  }
 }
 
 }  // namespace

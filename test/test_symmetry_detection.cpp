@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include "cgal_sample_data.h"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -219,4 +221,31 @@ TEST(SymmetryDetection, BadInputIsRejected) {
   rejects([](CAR::Symmetry_detection_options& o) { o.angle_bandwidth = -1; });
   rejects([](CAR::Symmetry_detection_options& o) { o.umbilic_ratio = 2; });
   rejects([](CAR::Symmetry_detection_options& o) { o.curvature_neighbors = 2; });
+}
+
+// Real models nobody here made: the largest detected plane against the one
+// ICP (find_symmetric_pairs with refit, no voting) fits from the box's
+// mid-plane normal to the axis named here by inspection.
+TEST(SymmetryDetection, GlobalPlanesOfCgalSampleModels) {
+  const std::pair<const char*, int> models[] = {
+      {"boeing.off", 1}, {"triceratops.off", 2}, {"head.off", 2}};  // boeing: 122 components
+  for (const auto& [name, axis] : models) {
+    const CAR::Polygon_soup soup = car3_test::cgal_sample_model(name);
+    const Triangles triangles = CAR::triangulate_polygons(soup).triangles;
+    const CAR::Axis_box box = CAR::bounding_box(soup.points);
+    CAR::Symmetry_relation independent;
+    independent.normal = {0, 0, 0};
+    independent.normal[axis] = 1;
+    independent.offset = box.center(axis);
+    CAR::find_symmetric_pairs(soup.points, triangles, independent, 0.01, true);
+    const auto relations = CAR::detect_symmetries(soup.points, triangles);
+    const auto plane = std::find_if(relations.begin(), relations.end(), [](const auto& r) {
+      return r.type == CAR::Symmetry_type::reflection;
+    });
+    ASSERT_NE(plane, relations.end()) << name;
+    const auto [angle, gap] =
+        plane_error(*plane, independent.normal, independent.offset, box.diagonal());
+    EXPECT_LT(angle, max_angle) << name;
+    EXPECT_LT(gap, max_offset) << name;
+  }
 }
