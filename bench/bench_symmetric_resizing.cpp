@@ -7,8 +7,8 @@
 // alone and with the term and the mirrored mesh, next to the input's own
 // residual and naive scaling; and what it costs in protection and time.
 // Markdown rows for bench/RESULTS.md.
-//   bench_symmetric_resizing MODEL|barbell|car|table SX SY SZ [TETS [unweighted]]
-// (unweighted: every relation with weight 1, not its support's mean importance)
+//   bench_symmetric_resizing MODEL|barbell|car|table SX SY SZ [TETS [W,W,...]]
+// (W: the symmetry weights lambda3 of the "term only" rows; default 2)
 #include <CGAL/Content_aware_resizing_3/model_importance.h>
 #include <CGAL/Content_aware_resizing_3/model_io.h>
 #include <CGAL/Content_aware_resizing_3/model_resizer.h>
@@ -59,20 +59,26 @@ int main(int argc, char** argv) {
         CAR::compute_model_importance(soup.points, triangles, scale, {}, {}).importance;
     const auto t0 = std::chrono::steady_clock::now();
     auto relations = CAR::detect_symmetries(soup.points, triangles);
-    if (!(argc > 6 && std::string(argv[6]) == "unweighted"))
-      CAR::weight_by_importance(relations, importance);
+    CAR::weight_by_importance(relations, importance);
+    std::vector<double> weights;
+    for (std::string list = argc > 6 ? argv[6] : "2"; !list.empty();) {
+      const auto comma = list.find(',');
+      weights.push_back(std::atof(list.substr(0, comma).c_str()));
+      list = comma == std::string::npos ? "" : list.substr(comma + 1);
+    }
     const double detect_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("%s at %g %g %g, %zu tets aimed at: %zu relations detected in %.2f s\n", argv[1],
                 scale[0], scale[1], scale[2], tets, relations.size(), detect_seconds);
 
     struct Variant {
-      const char* name;
+      std::string name;
       bool symmetry, mirror;
+      double weight;
     };
-    const Variant variants[] = {{"no symmetry", false, false},
-                                {"term only", true, false},
-                                {"term + mirrored mesh", true, true}};
+    std::vector<Variant> variants{{"no symmetry", false, false, 0}};
+    for (double w : weights) variants.push_back({"term only, lambda3 " + std::to_string(w), true, false, w});
+    variants.push_back({"term + mirrored mesh", true, true, 2});
     std::vector<std::vector<double>> residuals;
     std::printf("\n| variant | important anisotropy / naive | solve ms | mirrored axes |\n|---|---|---|---|\n");
     const auto naive = CAR::naive_scaling(soup.points, scale);
@@ -88,6 +94,7 @@ int main(int argc, char** argv) {
       options.protective_mesh.target_tets = tets;
       if (v.symmetry) options.symmetries = relations;
       options.mirror_mesh = v.mirror;
+      options.symmetry_weight = v.weight;
       const CAR::Model_resizer resizer(soup.points, triangles, importance, options);
       const auto result = resizer.resize(scale);
       const double anisotropy =
@@ -98,7 +105,7 @@ int main(int argc, char** argv) {
       std::string axes;
       for (int a = 0; a < 3; ++a)
         if (!resizer.protective_mesh().mirror_vertex[a].empty()) axes += "xyz"[a];
-      std::printf("| %s | %.4f / %.4f (%.1fx) | %.1f | %s |\n", v.name, anisotropy,
+      std::printf("| %s | %.4f / %.4f (%.1fx) | %.1f | %s |\n", v.name.c_str(), anisotropy,
                   naive_anisotropy, naive_anisotropy / anisotropy, 1e3 * result.mesh.solve_seconds,
                   axes.empty() ? "-" : axes.c_str());
       residuals.emplace_back();
@@ -106,16 +113,20 @@ int main(int argc, char** argv) {
         residuals.back().push_back(CAR::symmetry_residual(
             result.points, triangles, r, CAR::symmetric_surface_pairs(soup.points, triangles, r)));
     }
-    std::printf("\nResidual of each relation over the diagonal:\n\n"
-                "| relation | pairs | input | naive | no symmetry | term only | term + mirror |\n"
-                "|---|---|---|---|---|---|---|\n");
+    std::printf("\nResidual of each relation over the diagonal (columns: input, naive, then the "
+                "variants above in order):\n\n| relation | pairs | input | naive |");
+    for (std::size_t i = 0; i < variants.size(); ++i) std::printf(" %zu |", i + 1);
+    std::printf("\n|---|---|---|---|");
+    for (std::size_t i = 0; i < variants.size(); ++i) std::printf("---|");
+    std::printf("\n");
     for (std::size_t k = 0; k < relations.size(); ++k) {
       const auto& r = relations[k];
       const auto pairs = CAR::symmetric_surface_pairs(soup.points, triangles, r);
-      std::printf("| %s | %zu | %.2e | %.2e | %.2e | %.2e | %.2e |\n", describe(r).c_str(),
-                  pairs.size(), CAR::symmetry_residual(soup.points, triangles, r, pairs),
-                  CAR::symmetry_residual(naive, triangles, r, pairs), residuals[0][k], residuals[1][k],
-                  residuals[2][k]);
+      std::printf("| %s | %zu | %.2e | %.2e |", describe(r).c_str(), pairs.size(),
+                  CAR::symmetry_residual(soup.points, triangles, r, pairs),
+                  CAR::symmetry_residual(naive, triangles, r, pairs));
+      for (const auto& variant : residuals) std::printf(" %.2e |", variant[k]);
+      std::printf("\n");
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "bench_symmetric_resizing: %s\n", e.what());

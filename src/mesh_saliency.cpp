@@ -1,5 +1,6 @@
 // Copyright (c) 2026 The Content_aware_resizing_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Content_aware_resizing_3/internal/used_vertices.h>
 #include <CGAL/Content_aware_resizing_3/internal/point_grid.h>
 #include <CGAL/Content_aware_resizing_3/mesh_saliency.h>
 #include <CGAL/Content_aware_resizing_3/surface_geometry.h>
@@ -239,21 +240,7 @@ std::vector<double> site_curvature(const Sites& sites, const Surface_geometry& g
 // the vertices the triangles use, after checking them
 std::vector<std::size_t> used_vertices(const std::vector<Vec3>& points,
                                        const std::vector<std::array<std::size_t, 3>>& triangles) {
-  std::vector<bool> is_used(points.size(), false);
-  for (const auto& t : triangles)
-    for (std::size_t v : t) {
-      if (v >= points.size())
-        throw std::invalid_argument("mesh saliency: a triangle refers to a missing vertex");
-      is_used[v] = true;
-    }
-  std::vector<std::size_t> used;
-  for (std::size_t v = 0; v < points.size(); ++v)
-    if (is_used[v]) {
-      for (double c : points[v])
-        if (!std::isfinite(c)) throw Input_error("mesh saliency: a vertex is not finite");
-      used.push_back(v);
-    }
-  return used;
+  return internal::used_vertices<std::invalid_argument>(points, triangles, "mesh saliency");
 }
 
 // exp(-u / 2) for u in [0, 4] (the Gaussian within Lee's cutoff of two

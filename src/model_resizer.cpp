@@ -1,8 +1,10 @@
 // Copyright (c) 2026 The Content_aware_resizing_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Content_aware_resizing_3/internal/eigen_conversions.h>
 #include <CGAL/Content_aware_resizing_3/importance_transfer.h>
 #include <CGAL/Content_aware_resizing_3/mean_value_interpolation.h>
 #include <CGAL/Content_aware_resizing_3/model_resizer.h>
+#include <CGAL/Content_aware_resizing_3/symmetry_detection.h>
 
 #include <Eigen/Dense>
 
@@ -47,14 +49,22 @@ std::pair<Polygon_soup, std::vector<double>> sub_soup(
 // Makes a relation whose linear part is within the angle `tolerance` of a
 // diagonal one (a reflection in an axis-aligned plane, a half-turn about an
 // axis, a translation) exactly diagonal: the solver then keeps it exactly
-// in every solve, and a new target is still a precomputed step.
+// in every solve, and a new target is still a precomputed step. The plane's
+// offset or the translation is refitted to the pairs, so that the snap turns
+// the relation about its pairs, not about the origin.
 void snap_to_axes(Symmetry_relation& r, double tolerance) {
+  Eigen::Vector3d mean_p = Eigen::Vector3d::Zero(), mean_q = Eigen::Vector3d::Zero();
+  for (const auto& [p, q] : r.pairs) {
+    mean_p += internal::vec(p) / double(r.pairs.size());
+    mean_q += internal::vec(q) / double(r.pairs.size());
+  }
   if (r.type == Symmetry_type::reflection) {
     for (int a = 0; a < 3; ++a)
       if (std::acos(std::min(1.0, std::abs(r.normal[a]))) <= tolerance) {
         const double sign = r.normal[a] < 0 ? -1 : 1;
         r.normal = {0, 0, 0};
         r.normal[a] = sign;
+        if (!r.pairs.empty()) r.offset = sign * 0.5 * (mean_p(a) + mean_q(a));
       }
     return;
   }
@@ -65,8 +75,10 @@ void snap_to_axes(Symmetry_relation& r, double tolerance) {
     trace += diagonal[a][a] * r.rotation[a][a];
   }
   const double det = diagonal[0][0] * diagonal[1][1] * diagonal[2][2];
-  if (det > 0 && std::acos(std::clamp((trace - 1) / 2, -1.0, 1.0)) <= tolerance)
-    r.rotation = diagonal;
+  if (!(det > 0 && std::acos(std::clamp((trace - 1) / 2, -1.0, 1.0)) <= tolerance)) return;
+  r.rotation = diagonal;
+  if (!r.pairs.empty())
+    for (int a = 0; a < 3; ++a) r.translation[a] = mean_q(a) - diagonal[a][a] * mean_p(a);
 }
 
 // The axis whose mid-plane of `box` the (axis-aligned) reflection is, within
@@ -78,23 +90,6 @@ int mid_plane_axis(const Symmetry_relation& r, const Axis_box& box, double toler
         std::abs(r.normal[a] * r.offset - box.center(a)) <= tolerance * box.diagonal())
       return a;
   return -1;
-}
-
-// A relation as the affine map x -> L x + b.
-struct Affine_map {
-  Eigen::Matrix3d L;
-  Eigen::Vector3d b;
-};
-
-Affine_map affine_map(const Symmetry_relation& r) {
-  if (r.type == Symmetry_type::rigid) {
-    Eigen::Matrix3d R;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) R(i, j) = r.rotation[i][j];
-    return {R, Eigen::Vector3d(r.translation[0], r.translation[1], r.translation[2])};
-  }
-  const Eigen::Vector3d n(r.normal[0], r.normal[1], r.normal[2]);
-  return {Eigen::Matrix3d::Identity() - 2 * n * n.transpose(), 2 * r.offset * n};
 }
 
 // M T M for the reflection M in the plane x_axis = plane: the relation the
@@ -127,10 +122,15 @@ Symmetry_relation mirrored_relation(const Symmetry_relation& r, int axis, double
 // neither: linear parts equal, affine parts within `tolerance`.
 int same_or_inverse(const Symmetry_relation& a, const Symmetry_relation& b, double tolerance) {
   if (a.type != b.type) return -1;
-  const Affine_map f = affine_map(a), g = affine_map(b);
-  if ((f.L - g.L).norm() <= 1e-9 && (f.b - g.b).norm() <= tolerance) return 0;
-  const Eigen::Matrix3d inverse = f.L.transpose();
-  if ((inverse - g.L).norm() <= 1e-9 && (-inverse * f.b - g.b).norm() <= tolerance) return 1;
+  using internal::affine_part;
+  using internal::linear_part;
+  if ((linear_part(a) - linear_part(b)).norm() <= 1e-9 &&
+      (affine_part(a) - affine_part(b)).norm() <= tolerance)
+    return 0;
+  const Eigen::Matrix3d inverse = linear_part(a).transpose();
+  if ((inverse - linear_part(b)).norm() <= 1e-9 &&
+      (-inverse * affine_part(a) - affine_part(b)).norm() <= tolerance)
+    return 1;
   return -1;
 }
 
@@ -162,6 +162,19 @@ void close_under_mirrors(std::vector<Symmetry_relation>& relations,
       }
     }
   }
+}
+
+// Whether at least `fraction` of the vertices the triangles use have their
+// image on the surface: a global relation, not a partial one.
+bool is_global(const Symmetry_relation& r, const std::vector<Vec3>& points,
+               const std::vector<std::array<std::size_t, 3>>& triangles, double fraction) {
+  std::vector<bool> used(points.size(), false);
+  for (const auto& t : triangles)
+    for (std::size_t v : t) used[v] = true;
+  Symmetry_relation probe = r;
+  probe.support.clear();
+  find_symmetric_pairs(points, triangles, probe, 0.005, false, 1);
+  return double(probe.support.size()) >= fraction * double(std::count(used.begin(), used.end(), true));
 }
 
 }  // namespace
@@ -238,7 +251,8 @@ Model_resizer::Model_resizer(const std::vector<Vec3>& points,
   for (Symmetry_relation& r : m.symmetries) {
     snap_to_axes(r, m.options.axis_tolerance);
     const int a = mid_plane_axis(r, m.model_box, m.options.axis_tolerance);
-    if (a < 0 || !m.options.mirror_mesh) continue;
+    if (a < 0 || !m.options.mirror_mesh || !is_global(r, points, triangles, m.options.mirror_support))
+      continue;
     m.options.protective_mesh.mirror_axes[a] = true;
     r.normal = {0, 0, 0};
     r.normal[a] = 1;

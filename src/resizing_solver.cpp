@@ -13,6 +13,7 @@
 // the coordinates (value_pc); L_r[c,c] is the rest map's, and the affine
 // part a_rc an extra unknown. So the matrix is fixed and every global step
 // is back-substitution.
+#include <CGAL/Content_aware_resizing_3/internal/eigen_conversions.h>
 #include <CGAL/Content_aware_resizing_3/mean_value_coordinates_3.h>
 #include <CGAL/Content_aware_resizing_3/resizing_solver.h>
 
@@ -53,7 +54,11 @@ struct Tet_gradients {
   double volume;
 };
 
-Eigen::Vector3d vec(const Vec3& p) { return {p[0], p[1], p[2]}; }
+using internal::affine_part;
+using internal::linear_part;
+using internal::to_mat3;
+using internal::to_vec3;
+using internal::vec;
 
 Tet_gradients tet_gradients(const Protective_mesh& mesh, const std::array<std::size_t, 4>& t) {
   Eigen::Matrix3d D;
@@ -160,34 +165,6 @@ void add_one_ring_mvc(Triplets& out, const Protective_mesh& mesh,
     for (const auto& [w, i] : local) row.emplace_back(w, -lambda[i]);
     add_squared_row(out, row, vertex_weight[v]);
   }
-}
-
-Eigen::Matrix3d mat(const Mat3& m) {
-  Eigen::Matrix3d r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r(i, j) = m[i][j];
-  return r;
-}
-
-Vec3 to_vec3(const Eigen::Vector3d& v) { return {v(0), v(1), v(2)}; }
-
-Mat3 to_mat3(const Eigen::Matrix3d& m) {
-  Mat3 r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r[i][j] = m(i, j);
-  return r;
-}
-
-// the linear part of a relation's transformation
-Eigen::Matrix3d linear_part(const Symmetry_relation& r) {
-  if (r.type == Symmetry_type::rigid) return mat(r.rotation);
-  const Eigen::Vector3d n = vec(r.normal);
-  return Eigen::Matrix3d::Identity() - 2 * n * n.transpose();
-}
-
-Eigen::Vector3d affine_part(const Symmetry_relation& r) {
-  if (r.type == Symmetry_type::rigid) return vec(r.translation);
-  return 2 * r.offset * vec(r.normal);
 }
 
 Eigen::Vector3d embedded_position(const Embedded_point& e, const std::vector<Vec3>& x) {
@@ -410,9 +387,15 @@ void Resizing_solver::Impl::prepare_symmetries(const std::vector<Symmetry_constr
     Symmetry_data d{k, linear_part(k.relation), {}, {}};
     for (const auto& [p, q] : k.pairs)
       d.pair_gradients.push_back({tet_gradients(mesh, p.vertices), tet_gradients(mesh, q.vertices)});
-    // a reflection moves points only along its normal
+    // A reflection moves points along its normal only: one free affine
+    // unknown, on the normal's largest axis (the others follow the fit, so
+    // the solve cannot turn the relation into a glide reflection).
+    const auto& n = k.relation.normal;
+    const int main_axis = int(std::max_element(n.begin(), n.end(), [](double a, double b) {
+                                return std::abs(a) < std::abs(b);
+                              }) - n.begin());
     for (int c = 0; c < 3; ++c)
-      d.free_affine[c] = k.relation.type == Symmetry_type::rigid || k.relation.normal[c] != 0;
+      d.free_affine[c] = k.relation.type == Symmetry_type::rigid || c == main_axis;
     symmetries.push_back(std::move(d));
   }
   std::vector<Symmetry_relation> rest, fitted;

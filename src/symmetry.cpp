@@ -1,6 +1,7 @@
 // Copyright (c) 2026 The Content_aware_resizing_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 
+#include <CGAL/Content_aware_resizing_3/internal/eigen_conversions.h>
 #include <CGAL/Content_aware_resizing_3/symmetry.h>
 
 #include <Eigen/Dense>
@@ -13,22 +14,10 @@ namespace Content_aware_resizing_3 {
 
 namespace {
 
-Eigen::Vector3d vec(const Vec3& p) { return {p[0], p[1], p[2]}; }
-Vec3 to_vec3(const Eigen::Vector3d& v) { return {v(0), v(1), v(2)}; }
-
-Eigen::Matrix3d mat(const Mat3& m) {
-  Eigen::Matrix3d r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r(i, j) = m[i][j];
-  return r;
-}
-
-Mat3 to_mat3(const Eigen::Matrix3d& m) {
-  Mat3 r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r[i][j] = m(i, j);
-  return r;
-}
+using internal::mat;
+using internal::to_mat3;
+using internal::to_vec3;
+using internal::vec;
 
 void fit_reflection(Symmetry_relation& relation, const std::vector<std::array<Vec3, 2>>& pairs) {
   Eigen::Vector3d mean_mid = Eigen::Vector3d::Zero();
@@ -90,12 +79,6 @@ void fit_transformation(Symmetry_relation& relation, const std::vector<std::arra
     throw std::invalid_argument("fit_transformation: one frame pair per point pair expected");
   if (relation.type == Symmetry_type::reflection) fit_reflection(relation, pairs);
   else fit_rigid(relation, pairs, frames, kappa);
-}
-
-std::array<Vec3, 2> symmetrized_pair(const Symmetry_relation& relation,
-                                     const std::array<Vec3, 2>& pair) {
-  const Eigen::Vector3d p = 0.5 * (vec(pair[0]) + vec(preimage(relation, pair[1])));
-  return {to_vec3(p), image(relation, to_vec3(p))};
 }
 
 void weight_by_importance(std::vector<Symmetry_relation>& relations,

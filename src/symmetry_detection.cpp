@@ -1,5 +1,7 @@
 // Copyright (c) 2026 The Content_aware_resizing_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Content_aware_resizing_3/internal/used_vertices.h>
+#include <CGAL/Content_aware_resizing_3/internal/eigen_conversions.h>
 #include <CGAL/Content_aware_resizing_3/mesh_saliency.h>
 #include <CGAL/Content_aware_resizing_3/surface_geometry.h>
 #include <CGAL/Content_aware_resizing_3/symmetry_detection.h>
@@ -37,20 +39,11 @@ constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
 using Vector = Eigen::Vector3d;
 using Matrix = Eigen::Matrix3d;
 
-Vector vec(const Vec3& p) { return {p[0], p[1], p[2]}; }
-Vec3 to_vec3(const Vector& v) { return {v(0), v(1), v(2)}; }
-Matrix mat(const Mat3& m) {
-  Matrix r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r(i, j) = m[i][j];
-  return r;
-}
-Mat3 to_mat3(const Matrix& m) {
-  Mat3 r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r[i][j] = m(i, j);
-  return r;
-}
+using internal::linear_part;
+using internal::mat;
+using internal::to_mat3;
+using internal::to_vec3;
+using internal::vec;
 double radians(double degrees) { return degrees * pi / 180; }
 
 // the rotation vector (axis times angle in [0, pi]) of a rotation matrix
@@ -62,13 +55,6 @@ Matrix rotation_matrix(const Vector& r) {
   const double angle = r.norm();
   if (!(angle > 0)) return Matrix::Identity();
   return Eigen::AngleAxisd(angle, r / angle).toRotationMatrix();
-}
-
-// the linear part of the relation's transformation, and its inverse
-Matrix linear_part(const Symmetry_relation& relation) {
-  if (relation.type == Symmetry_type::rigid) return mat(relation.rotation);
-  const Vector n = vec(relation.normal);
-  return Matrix::Identity() - 2 * n * n.transpose();
 }
 
 Vector transformed(const Symmetry_relation& relation, const Vector& x, bool inverse) {
@@ -92,20 +78,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 // the vertices the triangles use, after checking the input
 std::vector<std::size_t> checked_used_vertices(
     const std::vector<Vec3>& points, const std::vector<std::array<std::size_t, 3>>& triangles) {
-  std::vector<bool> is_used(points.size(), false);
-  for (const auto& t : triangles)
-    for (std::size_t v : t) {
-      if (v >= points.size())
-        throw Input_error("symmetry detection: a triangle refers to a missing vertex");
-      is_used[v] = true;
-    }
-  std::vector<std::size_t> used;
-  for (std::size_t v = 0; v < points.size(); ++v)
-    if (is_used[v]) {
-      for (double c : points[v])
-        if (!std::isfinite(c)) throw Input_error("symmetry detection: a vertex is not finite");
-      used.push_back(v);
-    }
+  auto used = internal::used_vertices<Input_error>(points, triangles, "symmetry detection");
   if (used.empty()) throw Input_error("symmetry detection: the model has no triangles");
   return used;
 }
@@ -1043,6 +1016,7 @@ void check_options(const Symmetry_detection_options& o) {
   require(o.minimum_support >= 0 && o.minimum_support <= 1, "minimum support must be in [0, 1]");
   require(o.continuous_tolerance >= 0 && std::isfinite(o.continuous_tolerance),
           "continuous tolerance must be >= 0");
+  require(o.maximum_residual > 0, "maximum residual must be positive");
 }
 
 void check_transformation(const Symmetry_relation& r) {
@@ -1059,12 +1033,46 @@ void check_transformation(const Symmetry_relation& r) {
 
 }  // namespace
 
+namespace {
+
+// The triangles on one vertex per position: patches grow over the mesh
+// adjacency, which a soup whose triangles have their own vertices (STL)
+// would not have. `copies[v]` lists the vertices at the position of
+// representative `v`.
+struct Welded {
+  std::vector<std::array<std::size_t, 3>> triangles;
+  std::vector<std::vector<std::size_t>> copies;
+};
+
+Welded welded(const std::vector<Vec3>& points,
+              const std::vector<std::array<std::size_t, 3>>& triangles) {
+  Welded w;
+  w.copies.resize(points.size());
+  std::map<Vec3, std::size_t> first;
+  std::vector<std::size_t> representative(points.size());
+  for (std::size_t v = 0; v < points.size(); ++v) {
+    representative[v] = first.emplace(points[v], v).first->second;
+    w.copies[representative[v]].push_back(v);
+  }
+  for (const auto& t : triangles) {
+    std::array<std::size_t, 3> r;
+    for (int k = 0; k < 3; ++k)
+      r[k] = t[k] < points.size() ? representative[t[k]] : t[k];  // the Surface rejects bad ids
+    w.triangles.push_back(r);
+  }
+  return w;
+}
+
+}  // namespace
+
 std::vector<Symmetry_relation> detect_symmetries(
-    const std::vector<Vec3>& points, const std::vector<std::array<std::size_t, 3>>& triangles,
+    const std::vector<Vec3>& points, const std::vector<std::array<std::size_t, 3>>& input_triangles,
     const Symmetry_detection_options& options, Symmetry_detection_timings* timings) {
   check_options(options);
   Symmetry_detection_timings spent;
   auto start = std::chrono::steady_clock::now();
+  const Welded weld = welded(points, input_triangles);
+  const auto& triangles = weld.triangles;
   const Surface surface(points, triangles);  // checks the input
   spent.sampling = seconds_since(start);
 
@@ -1124,6 +1132,13 @@ std::vector<Symmetry_relation> detect_symmetries(
     fill_support(surface, c.relation, vertices_of(samples, surface, c.domain),
                  vertices_of(samples, surface, c.image), tolerance, verification.cos_normal,
                  options.maximum_pairs);
+    if (symmetry_residual(c.relation, c.relation.pairs) > options.maximum_residual * surface.diagonal)
+      continue;
+    std::vector<std::size_t> support;
+    for (std::size_t v : c.relation.support)
+      support.insert(support.end(), weld.copies[v].begin(), weld.copies[v].end());
+    std::sort(support.begin(), support.end());
+    c.relation.support = std::move(support);
     relations.push_back(std::move(c.relation));
   }
   spent.refinement = seconds_since(start);
@@ -1226,7 +1241,8 @@ double symmetric_residual(const std::vector<Vec3>& points, const Symmetry_relati
 
 struct Principal_axes {
   Vector centroid;
-  Matrix axes;  // columns, by increasing variance
+  Matrix axes;       // columns, by increasing variance
+  Vector variances;  // along the axes, increasing
 };
 
 Principal_axes principal_axes(const std::vector<Vec3>& points, const std::vector<std::size_t>& ids) {
@@ -1238,7 +1254,8 @@ Principal_axes principal_axes(const std::vector<Vec3>& points, const std::vector
     const Vector d = vec(points[v]) - centroid;
     scatter += d * d.transpose();
   }
-  return {centroid, Eigen::SelfAdjointEigenSolver<Matrix>(scatter).eigenvectors()};
+  const Eigen::SelfAdjointEigenSolver<Matrix> eigen(scatter);
+  return {centroid, eigen.eigenvectors(), eigen.eigenvalues() / double(ids.size())};
 }
 
 // nearest-vertex ICP from `motion`, pairing every `from` vertex
@@ -1273,8 +1290,16 @@ Symmetry_relation fit_rigid_pair(const std::vector<Vec3>& points,
         if (!std::isfinite(c)) throw Input_error("rigid pair: a vertex is not finite");
     }
   if (!(tolerance > 0)) throw Input_error("rigid pair: the tolerance must be positive");
+  std::vector<std::size_t> sorted_from = from, sorted_to = to;
+  std::sort(sorted_from.begin(), sorted_from.end());
+  std::sort(sorted_to.begin(), sorted_to.end());
+  if (sorted_from == sorted_to) throw Input_error("rigid pair: the two regions are the same");
   const Point_tree from_tree = tree_of(points, from), to_tree = tree_of(points, to);
   const Principal_axes a = principal_axes(points, from), b = principal_axes(points, to);
+  // a motion is determined by three points not on a line
+  for (const Principal_axes* axes : {&a, &b})
+    if (!(axes->variances(1) > 1e-12 * axes->variances(2)))
+      throw Input_error("rigid pair: a region needs three vertices not on one line");
 
   // the identity and the four proper rotations taking a's axes to b's
   std::vector<Matrix> starts{Matrix::Identity()};

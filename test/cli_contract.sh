@@ -117,6 +117,10 @@ bad "plane, 3 numbers"  barbell.off -o out.off --scale 1 1 1 --reflect 1,0,0
 bad "plane off model"   barbell.off -o out.off --scale 1 1 1 --reflect 1,0,0,40
 bad "rigid pair, one spec" barbell.off -o out.off --scale 1 1 1 --rigid-pair component:1
 bad "rigid pair, empty" barbell.off -o out.off --scale 1 1 1 --rigid-pair component:1 sphere:50,50,50,1
+printf '0\n' > one_id.txt
+printf '1\n' > other_id.txt
+bad "rigid pair, one vertex" barbell.off -o out.off --scale 1 1 1 --rigid-pair ids:one_id.txt ids:other_id.txt
+bad "rigid pair, same region" barbell.off -o out.off --scale 1 1 1 --rigid-pair component:1 component:1
 bad "rigid pair, not congruent" barbell.off -o out.off --scale 1 1 1 --rigid-pair component:0 component:1
 bad "bad symmetry weight" barbell.off -o out.off --scale 1 1 1 --symmetry-weight -1
 bad "analyze no report" barbell.off --analyze

@@ -128,17 +128,13 @@ TEST(SymmetryFit, FramesDecideARotationThatPositionsLeaveOpen) {
     for (int j = 0; j < 3; ++j) EXPECT_NEAR(fitted.rotation[i][j], R(i, j), 1e-10);
 }
 
-TEST(SymmetryFit, SymmetrizedPairsAreExactlySymmetricAndClosest) {
+TEST(SymmetryFit, ResidualIsZeroExactlyForRelatedPairs) {
   std::mt19937 rng(9);
   for (const CAR::Symmetry_relation& r :
        {reflection({1, 1, 0}, 0.3),
         rigid(Eigen::AngleAxisd(1.1, Eigen::Vector3d::UnitY()).matrix(), {1, 0, 0})}) {
-    for (const auto& pair : exact_pairs(r, 20, 0.05, rng)) {
-      const auto s = CAR::symmetrized_pair(r, pair);
-      EXPECT_LT(distance(CAR::image(r, s[0]), s[1]), 1e-12);
-      // p* is the midpoint of p and T^-1(q): no farther from p than T^-1(q)
-      EXPECT_LE(distance(s[0], pair[0]), distance(CAR::preimage(r, pair[1]), pair[0]) + 1e-12);
-    }
+    for (const auto& [p, q] : exact_pairs(r, 20, 0, rng))
+      EXPECT_LT(distance(CAR::preimage(r, q), p), 1e-12);
     EXPECT_LT(CAR::symmetry_residual(r, exact_pairs(r, 30, 0, rng)), 1e-12);
     EXPECT_GT(CAR::symmetry_residual(r, exact_pairs(r, 30, 0.01, rng)), 1e-3);
   }
@@ -196,12 +192,28 @@ class Barbell_symmetry : public ::testing::Test {
     return CAR::symmetry_residual(after, triangles, r,
                                   CAR::symmetric_surface_pairs(scene.soup.points, triangles, r));
   }
+  // the residual of `r` at `scale` on an unmirrored mesh, without and with
+  // the relation in the symmetry term
+  std::pair<double, double> residuals_without_and_with(const CAR::Symmetry_relation& r,
+                                                       const CAR::Vec3& scale) const {
+    CAR::Resizing_options plain;
+    plain.protective_mesh.target_tets = 15000;
+    plain.mirror_mesh = false;
+    CAR::Resizing_options symmetric = plain;
+    symmetric.symmetries = {r};
+    const CAR::Model_resizer without(scene.soup.points, triangles, importance, plain);
+    const CAR::Model_resizer with(scene.soup.points, triangles, importance, symmetric);
+    EXPECT_TRUE(with.protective_mesh().mirror_vertex[0].empty());
+    return {residual(without.resize(scale).points, r), residual(with.resize(scale).points, r)};
+  }
   CAR::Scene scene;
   std::vector<double> importance;
   std::vector<std::array<std::size_t, 3>> triangles;
 };
 
-TEST_F(Barbell_symmetry, TheTermAndTheMirroredMeshKeepTheReflectionsExact) {
+// The mirrored mesh alone makes the result symmetric to rounding (a weight
+// of 0 shows it); the term's own effect is the next test's.
+TEST_F(Barbell_symmetry, TheMirroredMeshKeepsTheReflectionsExact) {
   const CAR::Symmetry_relation x_plane = reflection({1, 0, 0}, 0), y_plane = reflection({0, 1, 0}, 0);
   ASSERT_LT(residual(scene.soup.points, x_plane), 1e-12);  // symmetric by construction
   const CAR::Vec3 scale{1.5, 1, 1};
@@ -218,32 +230,26 @@ TEST_F(Barbell_symmetry, TheTermAndTheMirroredMeshKeepTheReflectionsExact) {
   EXPECT_FALSE(with.protective_mesh().mirror_vertex[1].empty());
   const auto kept = with.resize(scale);
 
+  symmetric.symmetry_weight = 0;
+  const auto mirror_only = CAR::Model_resizer(scene.soup.points, triangles, importance, symmetric)
+                               .resize(scale);
   for (const auto& r : {x_plane, y_plane}) {
     const double before = residual(free_result.points, r), after = residual(kept.points, r);
     std::cout << "barbell 1.5 1 1, reflection residual / diagonal: " << before << " without, "
               << after << " with the symmetry term and mirrored mesh\n";
-    EXPECT_LE(after, 1e-4);
-    EXPECT_LT(after, before);
+    EXPECT_LE(after, 1e-12);
+    EXPECT_LE(residual(mirror_only.points, r), 1e-12);
+    EXPECT_GT(before, 1e-3);
   }
 }
 
 // Without the mirrored mesh, mirror points lie in unrelated tetrahedra, so
 // an exactly symmetric result would have to be affine over large regions:
-// the term trades symmetry against content (lambda3 = 2: 0.0095 -> 0.0028
-// of the diagonal, sphere protection 111x -> 109x naive; bench/RESULTS.md).
+// the term trades symmetry against content (this test prints about 0.0097
+// -> 0.0027 of the diagonal; the sweep of lambda3 is in bench/RESULTS.md).
 TEST_F(Barbell_symmetry, TheTermAloneReducesTheAsymmetryOfAnUnmirroredMesh) {
-  const CAR::Symmetry_relation x_plane = reflection({1, 0, 0}, 0);
-  const CAR::Vec3 scale{1.5, 1.2, 1};
-  CAR::Resizing_options plain;
-  plain.protective_mesh.target_tets = 15000;
-  plain.mirror_mesh = false;
-  CAR::Resizing_options symmetric = plain;
-  symmetric.symmetries = {with_pairs(x_plane)};
-  const CAR::Model_resizer without(scene.soup.points, triangles, importance, plain);
-  const CAR::Model_resizer with(scene.soup.points, triangles, importance, symmetric);
-  EXPECT_TRUE(with.protective_mesh().mirror_vertex[0].empty());
-  const double before = residual(without.resize(scale).points, x_plane);
-  const double after = residual(with.resize(scale).points, x_plane);
+  const auto [before, after] = residuals_without_and_with(with_pairs(reflection({1, 0, 0}, 0)),
+                                                          {1.5, 1.2, 1});
   std::cout << "barbell 1.5 1.2 1, unmirrored mesh, reflection residual / diagonal: " << before
             << " without, " << after << " with the symmetry term\n";
   EXPECT_LT(after, 0.5 * before);
@@ -257,17 +263,9 @@ TEST_F(Barbell_symmetry, ARigidRelationKeepsTheSpheresCongruent) {
   CAR::Symmetry_relation shift = rigid(Eigen::Matrix3d::Identity(), {2, 0, 0});
   for (std::size_t v : scene.important_vertices())
     if (scene.soup.points[v][0] < 0) shift.support.push_back(v);
-  const CAR::Vec3 scale{1.5, 1.2, 1};
-  CAR::Resizing_options plain;
-  plain.protective_mesh.target_tets = 15000;
-  plain.mirror_mesh = false;
-  CAR::Resizing_options symmetric = plain;
-  symmetric.symmetries = {with_pairs(shift)};
-  ASSERT_GT(symmetric.symmetries[0].pairs.size(), 100u);
-  const CAR::Model_resizer without(scene.soup.points, triangles, importance, plain);
-  const CAR::Model_resizer with(scene.soup.points, triangles, importance, symmetric);
-  const double before = residual(without.resize(scale).points, shift);
-  const double after = residual(with.resize(scale).points, shift);
+  shift = with_pairs(shift);
+  ASSERT_GT(shift.pairs.size(), 100u);
+  const auto [before, after] = residuals_without_and_with(shift, {1.5, 1.2, 1});
   std::cout << "barbell 1.5 1.2 1, rigid residual / diagonal: " << before << " without, "
             << after << " with the symmetry term\n";
   EXPECT_LT(after, 0.5 * before);
@@ -288,9 +286,11 @@ TEST(RealModelSymmetry, BoeingKeepsItsPlaneWithTheDetectedRelations) {
       CAR::compute_model_importance(soup.points, triangles, scale, {}, {}).importance;
   auto relations = CAR::detect_symmetries(soup.points, triangles);
   CAR::weight_by_importance(relations, importance);
-  ASSERT_FALSE(relations.empty());
-  const CAR::Symmetry_relation plane = relations.front();
-  ASSERT_EQ(plane.type, CAR::Symmetry_type::reflection);
+  const auto first_plane = std::find_if(relations.begin(), relations.end(), [](const auto& r) {
+    return r.type == CAR::Symmetry_type::reflection;
+  });
+  ASSERT_NE(first_plane, relations.end());
+  const CAR::Symmetry_relation plane = *first_plane;
   ASSERT_GT(std::abs(plane.normal[1]), 0.999);
   const auto pairs = CAR::symmetric_surface_pairs(soup.points, triangles, plane);
 

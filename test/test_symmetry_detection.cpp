@@ -249,3 +249,28 @@ TEST(SymmetryDetection, GlobalPlanesOfCgalSampleModels) {
     EXPECT_LT(gap, max_offset) << name;
   }
 }
+
+// An STL-like soup (every triangle on its own vertices) has no adjacency to
+// grow patches over: detection welds coincident vertices first, so the
+// barbell keeps its planes, with every copy of a vertex in the support.
+TEST(SymmetryDetection, ASplitSoupGivesTheSamePlanes) {
+  const Model model("barbell");
+  std::vector<CAR::Vec3> points;
+  Triangles triangles;
+  for (const auto& t : model.triangles) {
+    triangles.push_back({points.size(), points.size() + 1, points.size() + 2});
+    for (std::size_t v : t) points.push_back(model.points()[v]);
+  }
+  const auto relations = CAR::detect_symmetries(points, triangles);
+  EXPECT_TRUE(has_plane(relations, {1, 0, 0}, 0, model.diagonal));
+  EXPECT_TRUE(has_plane(relations, {0, 1, 0}, 0, model.diagonal));
+  for (const auto& r : relations)
+    EXPECT_GT(r.support.size(), 3 * r.pairs.size() / 2) << "copies of each vertex in the support";
+}
+
+// A model with no symmetry (CGAL's elephant.off, posed) gives no relation:
+// the chance ones fit their pairs too loosely.
+TEST(SymmetryDetection, AnAsymmetricModelGivesNoRelation) {
+  const CAR::Polygon_soup soup = car3_test::cgal_sample_model("elephant.off");
+  EXPECT_TRUE(CAR::detect_symmetries(soup.points, CAR::triangulate_polygons(soup).triangles).empty());
+}

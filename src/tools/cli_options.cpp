@@ -2,7 +2,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cli_options.h"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -16,9 +15,9 @@ namespace {
 double parse_number(const std::string& text, const std::string& what) {
   const char* begin = text.c_str();
   char* end = nullptr;
-  errno = 0;
   const double value = std::strtod(begin, &end);
-  if (text.empty() || end != begin + text.size() || errno == ERANGE || !std::isfinite(value))
+  // an overflow gives infinity; an underflow (ERANGE too) a tiny number, accepted
+  if (text.empty() || end != begin + text.size() || !std::isfinite(value))
     throw Input_error(what + ": '" + text + "' is not a finite number");
   return value;
 }

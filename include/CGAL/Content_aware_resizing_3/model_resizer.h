@@ -60,6 +60,15 @@ struct Resizing_options {
   /// beyond the paper: the plane is then exact in the mesh, and a
   /// symmetric model resizes symmetrically up to rounding
   bool mirror_mesh = true;
+  /// the fraction of the model's vertices whose mirror image lies on the
+  /// model (within 0.5% of the diagonal, `find_symmetric_pairs()`) for
+  /// `mirror_mesh`: mirroring also makes the importance symmetric (the
+  /// larger of a vertex's and its mirror's), which would give the mirror
+  /// image of an important part that only a partial plane relates weight
+  /// in space that is meant to stretch. CGAL's boeing.off, bilaterally
+  /// symmetric to the eye, has 50% (the rest fails the normal test on
+  /// differently tessellated creases), the barbell 93%
+  double mirror_support = 0.3;
   /// relations within this angle (radians; 0.5 degree, the accuracy asked of
   /// `detect_symmetries()`) of an axis-aligned one (a reflection in an
   /// axis-aligned plane, a half-turn about an axis, a translation) are

@@ -3,9 +3,8 @@
 //
 // Symmetry relations as data (the paper's section 4.3): a reflection or a
 // rigid motion with the point pairs on the model that it relates, and the
-// closed-form fits the resizing's local step needs (Mitra et al. 2007,
-// "Symmetrization"): the best plane or motion for a set of pairs, and the
-// symmetrised positions closest to the pairs.
+// closed-form fits the resizing's local step needs (after Mitra et al. 2007,
+// "Symmetrization"): the best plane or motion for a set of pairs.
 
 #ifndef CGAL_CONTENT_AWARE_RESIZING_3_SYMMETRY_H
 #define CGAL_CONTENT_AWARE_RESIZING_3_SYMMETRY_H
@@ -75,11 +74,6 @@ void fit_transformation(Symmetry_relation& relation,
                         const std::vector<std::array<Vec3, 2>>& pairs,
                         const std::vector<std::array<Mat3, 2>>& frames = {},
                         double kappa = 0);
-
-/// the closest symmetric positions to `pair` under the transformation T:
-/// `p* = (p + T^-1(q)) / 2`, `q* = T(p*)`
-std::array<Vec3, 2> symmetrized_pair(const Symmetry_relation& relation,
-                                     const std::array<Vec3, 2>& pair);
 
 /// sets the weight of every relation to the mean of `importance` (one value
 /// per model vertex) over its support, the paper's w_i (its section 4.6):

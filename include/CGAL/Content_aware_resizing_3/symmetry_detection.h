@@ -73,6 +73,12 @@ struct Symmetry_detection_options {
   /// that family moves its support with a normal component below this
   /// fraction of its length (RMS, see `detect_symmetries()`)
   double continuous_tolerance = 0.1;
+  /// relations whose pairs fit their transformation with an RMS residual
+  /// above this fraction of the diagonal are dropped as chance: within the
+  /// verification tolerance, smooth surfaces look symmetric under many
+  /// motions. Measured: the planes of CGAL's sample models 1e-7 to 5e-4
+  /// (cow), chance planes on the cow and the elephant 2.8e-3 to 5e-3
+  double maximum_residual = 0.002;
   /// at most this many relations are returned
   std::size_t maximum_relations = 10;
   /// at most this many pairs per relation (a uniform subset of the support)
