@@ -164,6 +164,38 @@ void close_under_mirrors(std::vector<Symmetry_relation>& relations,
   }
 }
 
+// Whether the mirrors of a mirrored mesh (`axes`, about the centre of
+// `box`) compose to the relation's map: a mirrored mesh with mirrored
+// importance keeps it exactly, without rows of its own, whose pairs far
+// apart in the mesh would only add fill-in to the factorisation.
+bool kept_by_mirrors(const Symmetry_relation& r, const std::array<bool, 3>& axes,
+                     const Axis_box& box) {
+  for (int subset = 1; subset < 8; ++subset) {
+    Symmetry_relation composed;  // the reflections about the axes in `subset`
+    composed.type = Symmetry_type::rigid;
+    int count = 0;
+    bool available = true;
+    for (int a = 0; a < 3; ++a) {
+      if (!(subset >> a & 1)) continue;
+      available = available && axes[a];
+      composed.rotation[a][a] = -1;
+      composed.translation[a] = 2 * box.center(a);
+      ++count;
+    }
+    if (!available) continue;
+    if (count == 1) {  // a single mirror is a reflection
+      const int a = subset == 1 ? 0 : subset == 2 ? 1 : 2;
+      composed.type = Symmetry_type::reflection;
+      composed.normal = {0, 0, 0};
+      composed.normal[a] = 1;
+      composed.offset = box.center(a);
+    }
+    if (count == 3) continue;  // a point reflection is not a rotation
+    if (same_or_inverse(r, composed, 1e-9 * box.diagonal()) >= 0) return true;
+  }
+  return false;
+}
+
 // Whether at least `fraction` of the vertices the triangles use have their
 // image on the surface: a global relation, not a partial one.
 bool is_global(const Symmetry_relation& r, const std::vector<Vec3>& points,
@@ -317,9 +349,10 @@ Model_resizer::~Model_resizer() = default;
 void Model_resizer::Impl::prepare_symmetries(
     const std::vector<std::array<std::int64_t, 4>>& neighbors) {
   for (const Symmetry_relation& r : symmetries) {
-    if (r.pairs.empty()) continue;
     if (!(r.weight >= 0) || !std::isfinite(r.weight))
       throw Input_error("symmetry relation weights must be finite and non-negative");
+    if (r.pairs.empty() || kept_by_mirrors(r, options.protective_mesh.mirror_axes, model_box))
+      continue;
     std::vector<Vec3> ends;
     for (const auto& [p, q] : r.pairs) {
       ends.push_back(p);
