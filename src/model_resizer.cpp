@@ -348,11 +348,21 @@ Model_resizer::~Model_resizer() = default;
 
 void Model_resizer::Impl::prepare_symmetries(
     const std::vector<std::array<std::int64_t, 4>>& neighbors) {
+  std::size_t mixing_left_out = 0;
   for (const Symmetry_relation& r : symmetries) {
     if (!(r.weight >= 0) || !std::isfinite(r.weight))
       throw Input_error("symmetry relation weights must be finite and non-negative");
     if (r.pairs.empty() || kept_by_mirrors(r, options.protective_mesh.mirror_axes, model_box))
       continue;
+    // What mixes the coordinates lags one iterate behind: with fewer than 3
+    // iterations such a relation only pulls towards its fit to the naive
+    // scaling (measured before this rule on the barbell turned 45 degrees,
+    // its plane given, 1.5 1.5 1: the spheres' anisotropy 0.15 -> 0.23 for
+    // a 9% smaller residual; bench/RESULTS.md has it with 5 iterations).
+    if (options.solver.iterations < 3 && !internal::linear_part(r).isDiagonal(1e-12)) {
+      ++mixing_left_out;
+      continue;
+    }
     std::vector<Vec3> ends;
     for (const auto& [p, q] : r.pairs) {
       ends.push_back(p);
@@ -369,6 +379,9 @@ void Model_resizer::Impl::prepare_symmetries(
                          Embedded_point{mesh.tets[e.tet[2 * i + 1]], e.weights[2 * i + 1]}});
     symmetry_constraints.push_back(std::move(k));
   }
+  if (mixing_left_out > 0)
+    log("symmetry: " + std::to_string(mixing_left_out) +
+        " relations that mix the axes left out (they need 3 or more iterations)");
 }
 
 // Solves for `scale`, correcting the protective box's target per axis until

@@ -337,3 +337,36 @@ TEST(SymmetryTerm, AUnitTargetLeavesTheModelInPlace) {
 }
 
 }  // namespace
+
+namespace {
+
+// The barbell turned 45 degrees about z, stretched alike along x and y
+// (which naive scaling keeps symmetric), its plane given: a relation that
+// mixes the axes. It is left out with one iteration (it would only pull
+// towards the naive scaling) and kept with five.
+TEST(SymmetryTerm, ARelationThatMixesTheAxesNeedsIterations) {
+  CAR::Scene scene = CAR::make_barbell();
+  for (CAR::Vec3& p : scene.soup.points) p = {(p[0] - p[1]) / std::sqrt(2.0), (p[0] + p[1]) / std::sqrt(2.0), p[2]};
+  const auto triangles = CAR::triangulate_polygons(scene.soup).triangles;
+  std::vector<double> importance(scene.soup.points.size(), 0);
+  for (std::size_t v : scene.important_vertices()) importance[v] = 1;
+  CAR::Symmetry_relation plane = reflection({1, 1, 0}, 0);
+  CAR::find_symmetric_pairs(scene.soup.points, triangles, plane, 0.002, false);
+  const auto pairs = CAR::symmetric_surface_pairs(scene.soup.points, triangles, plane);
+  const CAR::Vec3 scale{1.5, 1.5, 1};
+  auto residual_of = [&](int iterations, bool symmetric) {
+    CAR::Resizing_options options;
+    options.protective_mesh.target_tets = 8000;
+    options.solver.iterations = iterations;
+    if (symmetric) options.symmetries = {plane};
+    const CAR::Model_resizer resizer(scene.soup.points, triangles, importance, options);
+    return CAR::symmetry_residual(resizer.resize(scale).points, triangles, plane, pairs);
+  };
+  EXPECT_EQ(residual_of(1, true), residual_of(1, false));
+  const double without = residual_of(5, false), with = residual_of(5, true);
+  std::cout << "turned barbell 1.5 1.5 1, 5 iterations, residual / diagonal: " << without
+            << " without, " << with << " with its plane\n";
+  EXPECT_LT(with, 0.7 * without);  // 0.0082 -> 0.0045 when written
+}
+
+}  // namespace
