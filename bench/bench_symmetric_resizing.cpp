@@ -38,8 +38,8 @@ std::string describe(const CAR::Symmetry_relation& r) {
     std::snprintf(text, sizeof text, "reflection n=(%.3f,%.3f,%.3f) d=%.3f", r.normal[0],
                   r.normal[1], r.normal[2], r.offset);
   else
-    std::snprintf(text, sizeof text, "rigid t=(%.3f,%.3f,%.3f)", r.translation[0],
-                  r.translation[1], r.translation[2]);
+    std::snprintf(text, sizeof text, "rigid t=(%.3f,%.3f,%.3f)", r.translation[0], r.translation[1],
+                  r.translation[2]);
   return text;
 }
 
@@ -47,7 +47,8 @@ std::string describe(const CAR::Symmetry_relation& r) {
 
 int main(int argc, char** argv) {
   if (argc < 5) {
-    std::fprintf(stderr, "usage: bench_symmetric_resizing MODEL|barbell|car|table SX SY SZ [TETS]\n");
+    std::fprintf(stderr,
+                 "usage: bench_symmetric_resizing MODEL|barbell|car|table SX SY SZ [TETS]\n");
     return 2;
   }
   try {
@@ -77,10 +78,13 @@ int main(int argc, char** argv) {
       double weight;
     };
     std::vector<Variant> variants{{"no symmetry", false, false, 0}};
-    for (double w : weights) variants.push_back({"term only, lambda3 " + std::to_string(w), true, false, w});
+    for (double w : weights)
+      variants.push_back({"term only, lambda3 " + std::to_string(w), true, false, w});
     variants.push_back({"term + mirrored mesh", true, true, 2});
     std::vector<std::vector<double>> residuals;
-    std::printf("\n| variant | important anisotropy / naive | solve ms | mirrored axes |\n|---|---|---|---|\n");
+    std::printf(
+        "\n| variant | important anisotropy / naive | solve ms | mirrored axes "
+        "|\n|---|---|---|---|\n");
     const auto naive = CAR::naive_scaling(soup.points, scale);
     std::vector<bool> important(triangles.size());
     for (std::size_t t = 0; t < triangles.size(); ++t)
@@ -113,8 +117,9 @@ int main(int argc, char** argv) {
         residuals.back().push_back(CAR::symmetry_residual(
             result.points, triangles, r, CAR::symmetric_surface_pairs(soup.points, triangles, r)));
     }
-    std::printf("\nResidual of each relation over the diagonal (columns: input, naive, then the "
-                "variants above in order):\n\n| relation | pairs | input | naive |");
+    std::printf(
+        "\nResidual of each relation over the diagonal (columns: input, naive, then the "
+        "variants above in order):\n\n| relation | pairs | input | naive |");
     for (std::size_t i = 0; i < variants.size(); ++i) std::printf(" %zu |", i + 1);
     std::printf("\n|---|---|---|---|");
     for (std::size_t i = 0; i < variants.size(); ++i) std::printf("---|");

@@ -17,8 +17,8 @@
 #include <CGAL/Content_aware_resizing_3/model_io.h>
 #include <CGAL/Content_aware_resizing_3/scene_generator.h>
 #include <CGAL/Content_aware_resizing_3/symmetry_detection.h>
-#include <Eigen/Dense>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -76,7 +76,8 @@ void print_relation(const CAR::Symmetry_relation& r, double diagonal) {
     const CAR::Vec3 axis{R[2][1] - R[1][2], R[0][2] - R[2][0], R[1][0] - R[0][1]};
     const double norm = std::hypot(axis[0], axis[1], axis[2]);
     std::printf("  rigid       rotation %7.3f deg", angle);
-    if (norm > 1e-9) std::printf(" about (%+.3f %+.3f %+.3f)", axis[0] / norm, axis[1] / norm, axis[2] / norm);
+    if (norm > 1e-9)
+      std::printf(" about (%+.3f %+.3f %+.3f)", axis[0] / norm, axis[1] / norm, axis[2] / norm);
     std::printf("  translation (%+.5f %+.5f %+.5f)", r.translation[0], r.translation[1],
                 r.translation[2]);
   }
@@ -95,7 +96,8 @@ CAR::Symmetry_relation independent_plane(const std::vector<CAR::Vec3>& points,
     const Eigen::Vector3d d = Eigen::Vector3d(p[0], p[1], p[2]) - centroid;
     scatter += d * d.transpose();
   }
-  const Eigen::Matrix3d axes = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors();
+  const Eigen::Matrix3d axes =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(scatter).eigenvectors();
   CAR::Symmetry_relation best;
   for (int a = 0; a < 3; ++a) {
     CAR::Symmetry_relation plane;
@@ -125,16 +127,18 @@ void compare_planes(const std::vector<CAR::Symmetry_relation>& relations,
   const auto& m = independent.normal;
   const double cosine = n[0] * m[0] + n[1] * m[1] + n[2] * m[2];
   const double sign = cosine < 0 ? -1 : 1;
-  std::printf("detected plane of largest support vs independent: angle %.4f deg, offset %.2e of diagonal\n",
-              std::acos(std::min(1.0, sign * cosine)) * 180 / M_PI,
-              std::abs(detected->offset - sign * independent.offset) / diagonal);
+  std::printf(
+      "detected plane of largest support vs independent: angle %.4f deg, offset %.2e of diagonal\n",
+      std::acos(std::min(1.0, sign * cosine)) * 180 / M_PI,
+      std::abs(detected->offset - sign * independent.offset) / diagonal);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::cerr << "usage: " << argv[0] << " <model|barbell|car|table_vase> [repeats] [subdivisions]\n";
+    std::cerr << "usage: " << argv[0]
+              << " <model|barbell|car|table_vase> [repeats] [subdivisions]\n";
     return EXIT_FAILURE;
   }
   const std::string input = argv[1];

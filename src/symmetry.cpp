@@ -5,7 +5,6 @@
 #include <CGAL/Content_aware_resizing_3/symmetry.h>
 
 #include <Eigen/Dense>
-
 #include <cmath>
 #include <stdexcept>
 
@@ -77,8 +76,10 @@ void fit_transformation(Symmetry_relation& relation, const std::vector<std::arra
   if (pairs.empty()) throw std::invalid_argument("fit_transformation: no pairs");
   if (!frames.empty() && frames.size() != pairs.size())
     throw std::invalid_argument("fit_transformation: one frame pair per point pair expected");
-  if (relation.type == Symmetry_type::reflection) fit_reflection(relation, pairs);
-  else fit_rigid(relation, pairs, frames, kappa);
+  if (relation.type == Symmetry_type::reflection)
+    fit_reflection(relation, pairs);
+  else
+    fit_rigid(relation, pairs, frames, kappa);
 }
 
 void weight_by_importance(std::vector<Symmetry_relation>& relations,

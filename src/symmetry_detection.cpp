@@ -1,23 +1,22 @@
 // Copyright (c) 2026 The Content_aware_resizing_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include <CGAL/Content_aware_resizing_3/internal/used_vertices.h>
-#include <CGAL/Content_aware_resizing_3/internal/eigen_conversions.h>
-#include <CGAL/Content_aware_resizing_3/mesh_saliency.h>
-#include <CGAL/Content_aware_resizing_3/surface_geometry.h>
-#include <CGAL/Content_aware_resizing_3/symmetry_detection.h>
-
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Content_aware_resizing_3/internal/eigen_conversions.h>
+#include <CGAL/Content_aware_resizing_3/internal/used_vertices.h>
+#include <CGAL/Content_aware_resizing_3/mesh_saliency.h>
+#include <CGAL/Content_aware_resizing_3/surface_geometry.h>
+#include <CGAL/Content_aware_resizing_3/symmetry_detection.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_2.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Search_traits_adapter.h>
 #include <CGAL/Simple_cartesian.h>
-#include <Eigen/Dense>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <boost/iterator/counting_iterator.hpp>
 #include <chrono>
@@ -58,7 +57,8 @@ Matrix rotation_matrix(const Vector& r) {
 }
 
 Vector transformed(const Symmetry_relation& relation, const Vector& x, bool inverse) {
-  return vec(inverse ? preimage(relation, to_vec3(x)) : Content_aware_resizing_3::image(relation, to_vec3(x)));
+  return vec(inverse ? preimage(relation, to_vec3(x))
+                     : Content_aware_resizing_3::image(relation, to_vec3(x)));
 }
 
 // a fixed pseudo-random order (splitmix64), the same on every platform
@@ -93,9 +93,10 @@ using Aabb_tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Aabb_primitive>>;
 // and closest surface points.
 class Surface {
  public:
-  Surface(const std::vector<Vec3>& points,
-          const std::vector<std::array<std::size_t, 3>>& triangles)
-      : points(points), triangles(triangles), used(checked_used_vertices(points, triangles)),
+  Surface(const std::vector<Vec3>& points, const std::vector<std::array<std::size_t, 3>>& triangles)
+      : points(points),
+        triangles(triangles),
+        used(checked_used_vertices(points, triangles)),
         geometry(surface_geometry(points, triangles)) {
     std::vector<Vec3> used_points;
     for (std::size_t v : used) used_points.push_back(points[v]);
@@ -181,9 +182,12 @@ struct Symmetry_test {
 
   Symmetry_test(const Surface& surface, const Symmetry_relation& relation, bool inverse,
                 double tolerance, double cos_normal)
-      : surface(surface), relation(relation),
+      : surface(surface),
+        relation(relation),
         linear(inverse ? linear_part(relation).transpose() : linear_part(relation)),
-        inverse(inverse), tolerance(tolerance), cos_normal(cos_normal) {}
+        inverse(inverse),
+        tolerance(tolerance),
+        cos_normal(cos_normal) {}
 
   /// the closest surface point to the image if `x` verifies
   bool operator()(const Vector& x, const Vector& n, Vector* image = nullptr) const {
@@ -213,8 +217,8 @@ struct Samples {
 };
 
 Samples thin_vertices(const Surface& surface, std::size_t wanted) {
-  const double spacing =
-      std::sqrt(std::max(surface.geometry.total_area, 1e-300) / double(std::max<std::size_t>(wanted, 1)));
+  const double spacing = std::sqrt(std::max(surface.geometry.total_area, 1e-300) /
+                                   double(std::max<std::size_t>(wanted, 1)));
   // cell -> (best vertex, its squared distance to the cell's centre), by vertex order
   std::map<std::array<long, 3>, std::size_t> cell_index;
   std::vector<std::array<long, 3>> cell_of_vertex(surface.points.size());
@@ -301,10 +305,12 @@ class Sample_tree {
 
  public:
   Sample_tree(std::vector<std::size_t> members, std::vector<Point> keys)
-      : m_members(std::move(members)), m_keys(std::move(keys)), m_map{&m_keys},
+      : m_members(std::move(members)),
+        m_keys(std::move(keys)),
+        m_map{&m_keys},
         m_tree(boost::counting_iterator<std::size_t>(0),
-               boost::counting_iterator<std::size_t>(m_keys.size()), typename Search::Tree::Splitter(),
-               Traits(m_map)) {
+               boost::counting_iterator<std::size_t>(m_keys.size()),
+               typename Search::Tree::Splitter(), Traits(m_map)) {
     if (!m_keys.empty()) m_tree.build();  // before the threads query it
   }
   /// the members nearest to `key`, nearest first
@@ -374,9 +380,9 @@ bool similar_signatures(const Samples& samples, std::size_t p, std::size_t q, do
 
 // The votes of a framed pair: the bisector plane if it maps the frames onto
 // each other, and the two rigid motions between the frames.
-void vote_framed_pair(const Surface& surface, const Samples& samples, std::size_t p,
-                      std::size_t q, const Symmetry_detection_options& options,
-                      const Scales& scales, Votes& votes) {
+void vote_framed_pair(const Surface& surface, const Samples& samples, std::size_t p, std::size_t q,
+                      const Symmetry_detection_options& options, const Scales& scales,
+                      Votes& votes) {
   const double cos_tolerance = std::cos(radians(options.normal_tolerance));
   const Vector xp = surface.position(samples.vertex[p]), xq = surface.position(samples.vertex[q]);
   const Matrix &fp = samples.frame[p], &fq = samples.frame[q];
@@ -433,45 +439,43 @@ Votes vote(const Surface& surface, const Samples& samples,
 
   std::vector<std::size_t> sources(framed);
   if (options.rigid_motions) sources.insert(sources.end(), umbilic.begin(), umbilic.end());
-  std::sort(sources.begin(), sources.end(), [](std::size_t a, std::size_t b) {
-    return scrambled(a) < scrambled(b);
-  });
+  std::sort(sources.begin(), sources.end(),
+            [](std::size_t a, std::size_t b) { return scrambled(a) < scrambled(b); });
   sources.resize(std::min(sources.size(), options.sources));
 
   const double cos_tolerance = std::cos(radians(options.normal_tolerance));
   std::vector<Votes> per_source(sources.size());
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, sources.size()),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      std::vector<std::size_t> partners;
-                      for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                        const std::size_t p = sources[i];
-                        Votes& out = per_source[i];
-                        if (samples.kind[p] == Sample_kind::framed) {
-                          const auto& sp = samples.signature[p];
-                          signature_tree.nearest(Kernel::Point_2(sp[0], sp[1]),
-                                                 unsigned(options.partners) + 1, partners);
-                          for (std::size_t q : partners)
-                            if (q != p &&
-                                similar_signatures(samples, p, q, options.signature_tolerance))
-                              vote_framed_pair(surface, samples, p, q, options, scales, out);
-                        } else {
-                          // umbilic: a frame-free pair determines only a translation
-                          const Vector np = samples.frame[p].col(2);
-                          normal_tree.nearest(Kernel::Point_3(np(0), np(1), np(2)),
-                                              unsigned(options.partners) + 1, partners);
-                          for (std::size_t q : partners)
-                            if (q != p && np.dot(samples.frame[q].col(2)) >= cos_tolerance &&
-                                similar_signatures(samples, p, q, options.signature_tolerance)) {
-                              const Vector t = surface.position(samples.vertex[q]) -
-                                               surface.position(samples.vertex[p]);
-                              out.rigid.push_back(rigid_vote(Vector::Zero(), t, scales, p, q));
-                            }
-                        }
-                        out.rigid.erase(
-                            std::remove_if(out.rigid.begin(), out.rigid.end(), near_identity),
-                            out.rigid.end());
-                      }
-                    });
+  tbb::parallel_for(
+      tbb::blocked_range<std::size_t>(0, sources.size()),
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        std::vector<std::size_t> partners;
+        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+          const std::size_t p = sources[i];
+          Votes& out = per_source[i];
+          if (samples.kind[p] == Sample_kind::framed) {
+            const auto& sp = samples.signature[p];
+            signature_tree.nearest(Kernel::Point_2(sp[0], sp[1]), unsigned(options.partners) + 1,
+                                   partners);
+            for (std::size_t q : partners)
+              if (q != p && similar_signatures(samples, p, q, options.signature_tolerance))
+                vote_framed_pair(surface, samples, p, q, options, scales, out);
+          } else {
+            // umbilic: a frame-free pair determines only a translation
+            const Vector np = samples.frame[p].col(2);
+            normal_tree.nearest(Kernel::Point_3(np(0), np(1), np(2)),
+                                unsigned(options.partners) + 1, partners);
+            for (std::size_t q : partners)
+              if (q != p && np.dot(samples.frame[q].col(2)) >= cos_tolerance &&
+                  similar_signatures(samples, p, q, options.signature_tolerance)) {
+                const Vector t =
+                    surface.position(samples.vertex[q]) - surface.position(samples.vertex[p]);
+                out.rigid.push_back(rigid_vote(Vector::Zero(), t, scales, p, q));
+              }
+          }
+          out.rigid.erase(std::remove_if(out.rigid.begin(), out.rigid.end(), near_identity),
+                          out.rigid.end());
+        }
+      });
   Votes votes;
   for (const Votes& v : per_source) {
     votes.reflections.insert(votes.reflections.end(), v.reflections.begin(), v.reflections.end());
@@ -502,7 +506,8 @@ class Vote_grid {
     visit(0, centre, cell, [&](const std::vector<std::size_t>& members) {
       for (std::size_t i : members) {
         double d2 = 0;
-        for (int a = 0; a < m_dimension; ++a) d2 += (m_votes[i].x[a] - x[a]) * (m_votes[i].x[a] - x[a]);
+        for (int a = 0; a < m_dimension; ++a)
+          d2 += (m_votes[i].x[a] - x[a]) * (m_votes[i].x[a] - x[a]);
         if (d2 <= 1) inside.push_back(i);
       }
     });
@@ -510,7 +515,8 @@ class Vote_grid {
     mean.fill(0);
     for (std::size_t i : inside)
       for (int a = 0; a < m_dimension; ++a) mean[a] += m_votes[i].x[a];
-    for (int a = 0; a < m_dimension; ++a) mean[a] /= double(std::max<std::size_t>(inside.size(), 1));
+    for (int a = 0; a < m_dimension; ++a)
+      mean[a] /= double(std::max<std::size_t>(inside.size(), 1));
     return inside.size();
   }
 
@@ -637,7 +643,8 @@ struct Verification {
 
   // the samples reached from `seeds` over the sample adjacency through
   // samples that pass `test`
-  std::vector<std::size_t> grow(const Symmetry_test& test, const std::vector<std::size_t>& seeds) const {
+  std::vector<std::size_t> grow(const Symmetry_test& test,
+                                const std::vector<std::size_t>& seeds) const {
     std::vector<char> state(samples.size(), 0);  // 1 tested, 2 accepted
     std::vector<std::size_t> queue, patch;
     auto consider = [&](std::size_t s) {
@@ -686,8 +693,9 @@ struct Verification {
       const Symmetry_test forward(surface, relation, false, tolerance, cos_normal);
       const Symmetry_test backward(surface, relation, true, tolerance, cos_normal);
       std::vector<std::array<Vec3, 2>> pairs;
-      const std::size_t total = candidate.domain.size() +
-                                (relation.type == Symmetry_type::rigid ? candidate.image.size() : 0);
+      const std::size_t total =
+          candidate.domain.size() +
+          (relation.type == Symmetry_type::rigid ? candidate.image.size() : 0);
       const std::size_t stride = std::max<std::size_t>(1, total / max_pairs);
       Vector snapped;
       for (std::size_t i = 0; i < candidate.domain.size(); i += stride) {
@@ -707,7 +715,6 @@ struct Verification {
       if (change(surface, before, relation) < 1e-6 * surface.diagonal) return;
     }
   }
-
 };
 
 // --------------------------------------------------------------- pruning
@@ -899,7 +906,8 @@ std::vector<Candidate> prune(std::vector<Candidate> candidates, const Surface& s
                              const Samples& samples, const Scales& scales,
                              const Symmetry_detection_options& options) {
   std::vector<Candidate> distinct;
-  for (Candidate& c : supported_and_distinct(std::move(candidates), scales, options.minimum_support))
+  for (Candidate& c :
+       supported_and_distinct(std::move(candidates), scales, options.minimum_support))
     if (!is_continuous(surface, samples, c, options.continuous_tolerance,
                        options.verification_tolerance * surface.diagonal))
       distinct.push_back(std::move(c));
@@ -974,11 +982,11 @@ void fill_support(const Surface& surface, Symmetry_relation& relation,
                   double tolerance, double cos_normal, std::size_t max_pairs) {
   std::vector<std::size_t> forward_passed, backward_passed;
   std::vector<Vector> forward_images, backward_images;
-  verified_vertices(surface, Symmetry_test(surface, relation, false, tolerance, cos_normal),
-                    domain, forward_passed, forward_images);
+  verified_vertices(surface, Symmetry_test(surface, relation, false, tolerance, cos_normal), domain,
+                    forward_passed, forward_images);
   if (relation.type == Symmetry_type::rigid)
-    verified_vertices(surface, Symmetry_test(surface, relation, true, tolerance, cos_normal),
-                      image, backward_passed, backward_images);
+    verified_vertices(surface, Symmetry_test(surface, relation, true, tolerance, cos_normal), image,
+                      backward_passed, backward_images);
   relation.support.clear();
   std::set_union(forward_passed.begin(), forward_passed.end(), backward_passed.begin(),
                  backward_passed.end(), std::back_inserter(relation.support));
@@ -1008,8 +1016,10 @@ void check_options(const Symmetry_detection_options& o) {
           "signature tolerance must be >= 0");
   require(o.normal_tolerance > 0 && o.normal_tolerance < 90,
           "normal tolerance must be in (0, 90) degrees");
-  require(o.angle_bandwidth > 0 && o.angle_bandwidth < 90, "angle bandwidth must be in (0, 90) degrees");
-  require(o.offset_bandwidth > 0 && std::isfinite(o.offset_bandwidth), "offset bandwidth must be positive");
+  require(o.angle_bandwidth > 0 && o.angle_bandwidth < 90,
+          "angle bandwidth must be in (0, 90) degrees");
+  require(o.offset_bandwidth > 0 && std::isfinite(o.offset_bandwidth),
+          "offset bandwidth must be positive");
   require(o.verification_tolerance > 0 && std::isfinite(o.verification_tolerance),
           "verification tolerance must be positive");
   require(o.refinement_rounds >= 0, "refinement rounds must be >= 0");
@@ -1095,13 +1105,13 @@ std::vector<Symmetry_relation> detect_symmetries(
   start = std::chrono::steady_clock::now();
   std::vector<Cluster> clusters;
   if (options.reflections)
-    clusters = distinct_clusters(find_modes(votes.reflections, 4, 2 * options.candidates),
-                                 Symmetry_type::reflection, votes.reflections, scales,
-                                 options.candidates);
+    clusters =
+        distinct_clusters(find_modes(votes.reflections, 4, 2 * options.candidates),
+                          Symmetry_type::reflection, votes.reflections, scales, options.candidates);
   if (options.rigid_motions)
-    for (Cluster& c : distinct_clusters(find_modes(votes.rigid, 6, 2 * options.candidates),
-                                        Symmetry_type::rigid, votes.rigid, scales,
-                                        options.candidates))
+    for (Cluster& c :
+         distinct_clusters(find_modes(votes.rigid, 6, 2 * options.candidates), Symmetry_type::rigid,
+                           votes.rigid, scales, options.candidates))
       clusters.push_back(std::move(c));
   spent.clustering = seconds_since(start);
 
@@ -1132,7 +1142,8 @@ std::vector<Symmetry_relation> detect_symmetries(
     fill_support(surface, c.relation, vertices_of(samples, surface, c.domain),
                  vertices_of(samples, surface, c.image), tolerance, verification.cos_normal,
                  options.maximum_pairs);
-    if (symmetry_residual(c.relation, c.relation.pairs) > options.maximum_residual * surface.diagonal)
+    if (symmetry_residual(c.relation, c.relation.pairs) >
+        options.maximum_residual * surface.diagonal)
       continue;
     std::vector<std::size_t> support;
     for (std::size_t v : c.relation.support)
@@ -1245,7 +1256,8 @@ struct Principal_axes {
   Vector variances;  // along the axes, increasing
 };
 
-Principal_axes principal_axes(const std::vector<Vec3>& points, const std::vector<std::size_t>& ids) {
+Principal_axes principal_axes(const std::vector<Vec3>& points,
+                              const std::vector<std::size_t>& ids) {
   Vector centroid = Vector::Zero();
   for (std::size_t v : ids) centroid += vec(points[v]);
   centroid /= double(ids.size());

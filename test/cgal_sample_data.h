@@ -20,8 +20,8 @@ inline CGAL::Content_aware_resizing_3::Polygon_soup cgal_sample_model(const std:
   const std::string folder = std::string(CAR3_TEST_TMP_DIR) + "/cgal_data";
   std::filesystem::create_directories(folder);
   const std::string member = "data/meshes/" + name;
-  const std::string command = "tar -xzf '" + std::string(CAR3_CGAL_DATA_ARCHIVE) + "' -C '" +
-                              folder + "' " + member;
+  const std::string command =
+      "tar -xzf '" + std::string(CAR3_CGAL_DATA_ARCHIVE) + "' -C '" + folder + "' " + member;
   if (std::system(command.c_str()) != 0)
     throw std::runtime_error("needs libcgal-demo: cannot extract " + member + " from " +
                              CAR3_CGAL_DATA_ARCHIVE);

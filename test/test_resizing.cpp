@@ -268,6 +268,18 @@ TEST(Resizing, SurfaceMeshEntryPointsMoveTheVerticesInPlace) {
   const auto a = measure(scene.soup.points, after, CAR::triangulate_polygons(scene.soup).triangles,
                          weights, {1.5, 1, 1});
   EXPECT_LE(a.important_mean, a.naive_important_mean / 5);
+
+  // symmetry: detected by default (the barbell's planes mirror the mesh),
+  // none when an empty list is given
+  const auto& detected = resizer.model_resizer().protective_mesh().mirror_vertex;
+  EXPECT_FALSE(detected[0].empty());
+  EXPECT_FALSE(detected[1].empty());
+  const CAR::Resizer<Mesh> plain(
+      mesh, CAR::Vec3{1.5, 1, 1},
+      CAR::parameters::symmetries(std::vector<CAR::Symmetry_relation>(),
+                                  CAR::parameters::resizing_options(options)));
+  EXPECT_TRUE(plain.model_resizer().symmetries().empty());
+  EXPECT_TRUE(plain.model_resizer().protective_mesh().mirror_vertex[0].empty());
 }
 
 TEST(Resizing, AutomaticImportanceAloneProtectsTheBarbellSpheres) {

@@ -13,7 +13,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-
 #include <cmath>
 #include <random>
 
@@ -31,7 +30,8 @@ CAR::Vec3 random_point(std::mt19937& rng) {
 CAR::Symmetry_relation reflection(const CAR::Vec3& normal, double offset) {
   CAR::Symmetry_relation r;
   r.type = CAR::Symmetry_type::reflection;
-  const double length = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+  const double length =
+      std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
   r.normal = {normal[0] / length, normal[1] / length, normal[2] / length};
   r.offset = offset;
   return r;
@@ -72,11 +72,14 @@ TEST(SymmetryFit, ReflectionIsRecoveredFromExactAndNoisyPairs) {
   for (double noise : {0.0, 1e-3}) {
     CAR::Symmetry_relation fitted = reflection({1, 0, 0}, 0);  // a poor start
     CAR::fit_transformation(fitted, exact_pairs(truth, 200, noise, rng));
-    const double cosine = std::abs(fitted.normal[0] * truth.normal[0] +
-                                   fitted.normal[1] * truth.normal[1] +
-                                   fitted.normal[2] * truth.normal[2]);
+    const double cosine =
+        std::abs(fitted.normal[0] * truth.normal[0] + fitted.normal[1] * truth.normal[1] +
+                 fitted.normal[2] * truth.normal[2]);
     const double sign = fitted.normal[0] * truth.normal[0] + fitted.normal[1] * truth.normal[1] +
-                                    fitted.normal[2] * truth.normal[2] < 0 ? -1 : 1;
+                                    fitted.normal[2] * truth.normal[2] <
+                                0
+                            ? -1
+                            : 1;
     EXPECT_NEAR(cosine, 1, noise > 0 ? 1e-5 : 1e-12);
     EXPECT_NEAR(sign * fitted.offset, truth.offset, noise > 0 ? 1e-3 : 1e-12);
   }
@@ -214,7 +217,8 @@ class Barbell_symmetry : public ::testing::Test {
 // The mirrored mesh alone makes the result symmetric to rounding (a weight
 // of 0 shows it); the term's own effect is the next test's.
 TEST_F(Barbell_symmetry, TheMirroredMeshKeepsTheReflectionsExact) {
-  const CAR::Symmetry_relation x_plane = reflection({1, 0, 0}, 0), y_plane = reflection({0, 1, 0}, 0);
+  const CAR::Symmetry_relation x_plane = reflection({1, 0, 0}, 0),
+                               y_plane = reflection({0, 1, 0}, 0);
   ASSERT_LT(residual(scene.soup.points, x_plane), 1e-12);  // symmetric by construction
   const CAR::Vec3 scale{1.5, 1, 1};
 
@@ -231,8 +235,8 @@ TEST_F(Barbell_symmetry, TheMirroredMeshKeepsTheReflectionsExact) {
   const auto kept = with.resize(scale);
 
   symmetric.symmetry_weight = 0;
-  const auto mirror_only = CAR::Model_resizer(scene.soup.points, triangles, importance, symmetric)
-                               .resize(scale);
+  const auto mirror_only =
+      CAR::Model_resizer(scene.soup.points, triangles, importance, symmetric).resize(scale);
   for (const auto& r : {x_plane, y_plane}) {
     const double before = residual(free_result.points, r), after = residual(kept.points, r);
     std::cout << "barbell 1.5 1 1, reflection residual / diagonal: " << before << " without, "
@@ -248,8 +252,8 @@ TEST_F(Barbell_symmetry, TheMirroredMeshKeepsTheReflectionsExact) {
 // the term trades symmetry against content (this test prints about 0.0097
 // -> 0.0027 of the diagonal; the sweep of lambda3 is in bench/RESULTS.md).
 TEST_F(Barbell_symmetry, TheTermAloneReducesTheAsymmetryOfAnUnmirroredMesh) {
-  const auto [before, after] = residuals_without_and_with(with_pairs(reflection({1, 0, 0}, 0)),
-                                                          {1.5, 1.2, 1});
+  const auto [before, after] =
+      residuals_without_and_with(with_pairs(reflection({1, 0, 0}, 0)), {1.5, 1.2, 1});
   std::cout << "barbell 1.5 1.2 1, unmirrored mesh, reflection residual / diagonal: " << before
             << " without, " << after << " with the symmetry term\n";
   EXPECT_LT(after, 0.5 * before);
@@ -266,8 +270,8 @@ TEST_F(Barbell_symmetry, ARigidRelationKeepsTheSpheresCongruent) {
   shift = with_pairs(shift);
   ASSERT_GT(shift.pairs.size(), 100u);
   const auto [before, after] = residuals_without_and_with(shift, {1.5, 1.2, 1});
-  std::cout << "barbell 1.5 1.2 1, rigid residual / diagonal: " << before << " without, "
-            << after << " with the symmetry term\n";
+  std::cout << "barbell 1.5 1.2 1, rigid residual / diagonal: " << before << " without, " << after
+            << " with the symmetry term\n";
   EXPECT_LT(after, 0.5 * before);
 }
 
@@ -301,10 +305,11 @@ TEST(RealModelSymmetry, BoeingKeepsItsPlaneWithTheDetectedRelations) {
   const CAR::Model_resizer with(soup.points, triangles, importance, options);
   EXPECT_FALSE(with.protective_mesh().mirror_vertex[1].empty());
   const double input = CAR::symmetry_residual(soup.points, triangles, plane, pairs);
-  const double before = CAR::symmetry_residual(without.resize(scale).points, triangles, plane, pairs);
+  const double before =
+      CAR::symmetry_residual(without.resize(scale).points, triangles, plane, pairs);
   const double after = CAR::symmetry_residual(with.resize(scale).points, triangles, plane, pairs);
-  std::cout << "boeing 1 1.3 1, reflection residual / diagonal: input " << input << ", "
-            << before << " without, " << after << " with the detected symmetries\n";
+  std::cout << "boeing 1 1.3 1, reflection residual / diagonal: input " << input << ", " << before
+            << " without, " << after << " with the detected symmetries\n";
   EXPECT_LE(after, 1e-4);
   EXPECT_LT(after, 0.1 * before);
 }
@@ -346,7 +351,8 @@ namespace {
 // towards the naive scaling) and kept with five.
 TEST(SymmetryTerm, ARelationThatMixesTheAxesNeedsIterations) {
   CAR::Scene scene = CAR::make_barbell();
-  for (CAR::Vec3& p : scene.soup.points) p = {(p[0] - p[1]) / std::sqrt(2.0), (p[0] + p[1]) / std::sqrt(2.0), p[2]};
+  for (CAR::Vec3& p : scene.soup.points)
+    p = {(p[0] - p[1]) / std::sqrt(2.0), (p[0] + p[1]) / std::sqrt(2.0), p[2]};
   const auto triangles = CAR::triangulate_polygons(scene.soup).triangles;
   std::vector<double> importance(scene.soup.points.size(), 0);
   for (std::size_t v : scene.important_vertices()) importance[v] = 1;

@@ -5,11 +5,11 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
-#include "cgal_sample_data.h"
-
 #include <algorithm>
 #include <cmath>
 #include <string>
+
+#include "cgal_sample_data.h"
 
 namespace CAR = CGAL::Content_aware_resizing_3;
 
@@ -26,19 +26,23 @@ struct Model {
   Triangles triangles;
   double diagonal;
   explicit Model(const std::string& name)
-      : scene(CAR::make_scene(name)), triangles(CAR::triangulate_polygons(scene.soup).triangles),
+      : scene(CAR::make_scene(name)),
+        triangles(CAR::triangulate_polygons(scene.soup).triangles),
         diagonal(CAR::bounding_box(scene.soup.points).diagonal()) {}
   const std::vector<CAR::Vec3>& points() const { return scene.soup.points; }
   std::vector<std::size_t> part(const std::string& name) const {
     const auto at = std::find(scene.part_names.begin(), scene.part_names.end(), name);
     std::vector<std::size_t> vertices;
     for (std::size_t v = 0; v < scene.part_of_vertex.size(); ++v)
-      if (scene.part_of_vertex[v] == std::size_t(at - scene.part_names.begin())) vertices.push_back(v);
+      if (scene.part_of_vertex[v] == std::size_t(at - scene.part_names.begin()))
+        vertices.push_back(v);
     return vertices;
   }
 };
 
-double dot(const CAR::Vec3& a, const CAR::Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+double dot(const CAR::Vec3& a, const CAR::Vec3& b) {
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 // the angle (radians) between the planes' normals and the gap between their
 // offsets (fraction of the diagonal), the normals' signs matched
@@ -199,8 +203,9 @@ TEST(RigidPair, TwoWheelsAreRelatedByTheirTranslation) {
 
 TEST(RigidPair, RegionsThatAreNotCongruentAreRefused) {
   const Model model("car");
-  EXPECT_THROW(CAR::fit_rigid_pair(model.points(), model.part("wheel_rear_left"), model.part("cabin")),
-               CAR::Input_error);
+  EXPECT_THROW(
+      CAR::fit_rigid_pair(model.points(), model.part("wheel_rear_left"), model.part("cabin")),
+      CAR::Input_error);
   EXPECT_THROW(CAR::fit_rigid_pair(model.points(), model.part("body"), model.part("cabin")),
                CAR::Input_error);
   EXPECT_THROW(CAR::fit_rigid_pair(model.points(), {}, model.part("cabin")), CAR::Input_error);
@@ -272,5 +277,6 @@ TEST(SymmetryDetection, ASplitSoupGivesTheSamePlanes) {
 // the chance ones fit their pairs too loosely.
 TEST(SymmetryDetection, AnAsymmetricModelGivesNoRelation) {
   const CAR::Polygon_soup soup = car3_test::cgal_sample_model("elephant.off");
-  EXPECT_TRUE(CAR::detect_symmetries(soup.points, CAR::triangulate_polygons(soup).triangles).empty());
+  EXPECT_TRUE(
+      CAR::detect_symmetries(soup.points, CAR::triangulate_polygons(soup).triangles).empty());
 }

@@ -70,10 +70,8 @@ Vec3 preimage(const Symmetry_relation& relation, const Vec3& x);
 /// paper's frame alignment (its Eq. 3). Needs at least one pair (three not
 /// on a line for a rigid motion to be determined; fewer leave it partly
 /// arbitrary but still optimal).
-void fit_transformation(Symmetry_relation& relation,
-                        const std::vector<std::array<Vec3, 2>>& pairs,
-                        const std::vector<std::array<Mat3, 2>>& frames = {},
-                        double kappa = 0);
+void fit_transformation(Symmetry_relation& relation, const std::vector<std::array<Vec3, 2>>& pairs,
+                        const std::vector<std::array<Mat3, 2>>& frames = {}, double kappa = 0);
 
 /// sets the weight of every relation to the mean of `importance` (one value
 /// per model vertex) over its support, the paper's w_i (its section 4.6):

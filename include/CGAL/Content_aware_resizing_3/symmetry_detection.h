@@ -164,8 +164,7 @@ struct Symmetry_detection_timings {
 ///      use are finite and the options in range (throws `Input_error`)
 std::vector<Symmetry_relation> detect_symmetries(
     const std::vector<Vec3>& points, const std::vector<std::array<std::size_t, 3>>& triangles,
-    const Symmetry_detection_options& options = {},
-    Symmetry_detection_timings* timings = nullptr);
+    const Symmetry_detection_options& options = {}, Symmetry_detection_timings* timings = nullptr);
 
 /// \ingroup PkgContentAwareResizing3Ref
 /// @brief fills `relation.support` and `relation.pairs` for a given
