@@ -1,6 +1,7 @@
 // Copyright (c) 2026 The Content_aware_resizing_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <CGAL/Content_aware_resizing_3/internal/eigen_conversions.h>
+#include <CGAL/Content_aware_resizing_3/internal/used_vertices.h>
 #include <CGAL/Content_aware_resizing_3/importance_transfer.h>
 #include <CGAL/Content_aware_resizing_3/mean_value_interpolation.h>
 #include <CGAL/Content_aware_resizing_3/model_resizer.h>
@@ -119,20 +120,26 @@ Symmetry_relation mirrored_relation(const Symmetry_relation& r, int axis, double
 }
 
 // 0 if `a` and `b` are the same map, 1 if `b` is `a`'s inverse, -1 if
-// neither: linear parts equal, affine parts within `tolerance`.
-int same_or_inverse(const Symmetry_relation& a, const Symmetry_relation& b, double tolerance) {
+// neither: linear parts within `linear_tolerance` (Frobenius), affine parts
+// within `tolerance`.
+int same_or_inverse(const Symmetry_relation& a, const Symmetry_relation& b, double tolerance,
+                    double linear_tolerance) {
   if (a.type != b.type) return -1;
   using internal::affine_part;
   using internal::linear_part;
-  if ((linear_part(a) - linear_part(b)).norm() <= 1e-9 &&
+  if ((linear_part(a) - linear_part(b)).norm() <= linear_tolerance &&
       (affine_part(a) - affine_part(b)).norm() <= tolerance)
     return 0;
   const Eigen::Matrix3d inverse = linear_part(a).transpose();
-  if ((inverse - linear_part(b)).norm() <= 1e-9 &&
+  if ((inverse - linear_part(b)).norm() <= linear_tolerance &&
       (-inverse * affine_part(a) - affine_part(b)).norm() <= tolerance)
     return 1;
   return -1;
 }
+
+// How close two detected maps must be to be one relation: the accuracy of
+// detect_symmetries() (0.5 degree, 0.2% of the diagonal).
+constexpr double same_linear_part = 0.0087, same_affine_part = 0.002;
 
 // Makes the relations, with their pairs, invariant under the mirrors of a
 // mirrored protective mesh: each relation's mirrored pairs join the
@@ -142,7 +149,7 @@ int same_or_inverse(const Symmetry_relation& a, const Symmetry_relation& b, doub
 // instead of 1e-4; bench/RESULTS.md).
 void close_under_mirrors(std::vector<Symmetry_relation>& relations,
                          const std::array<bool, 3>& axes, const Axis_box& box) {
-  const double tolerance = 0.002 * box.diagonal();
+  const double tolerance = same_affine_part * box.diagonal();
   for (int a = 0; a < 3; ++a) {
     if (!axes[a]) continue;
     const std::size_t count = relations.size();
@@ -151,7 +158,7 @@ void close_under_mirrors(std::vector<Symmetry_relation>& relations,
       auto joined = relations.end();
       int relation = -1;
       for (auto it = relations.begin(); it != relations.end() && relation < 0; ++it)
-        if ((relation = same_or_inverse(m, *it, tolerance)) >= 0) joined = it;
+        if ((relation = same_or_inverse(m, *it, tolerance, same_linear_part)) >= 0) joined = it;
       if (relation < 0) {
         relations.push_back(std::move(m));
         continue;
@@ -191,7 +198,10 @@ bool kept_by_mirrors(const Symmetry_relation& r, const std::array<bool, 3>& axes
       composed.offset = box.center(a);
     }
     if (count == 3) continue;  // a point reflection is not a rotation
-    if (same_or_inverse(r, composed, 1e-9 * box.diagonal()) >= 0) return true;
+    // linear parts exactly (both snapped), affine parts within detection
+    // accuracy: a snapped half-turn's axis is fitted to pairs that were not
+    // yet closed under the mirrors
+    if (same_or_inverse(r, composed, same_affine_part * box.diagonal(), 1e-9) >= 0) return true;
   }
   return false;
 }
@@ -200,13 +210,11 @@ bool kept_by_mirrors(const Symmetry_relation& r, const std::array<bool, 3>& axes
 // image on the surface: a global relation, not a partial one.
 bool is_global(const Symmetry_relation& r, const std::vector<Vec3>& points,
                const std::vector<std::array<std::size_t, 3>>& triangles, double fraction) {
-  std::vector<bool> used(points.size(), false);
-  for (const auto& t : triangles)
-    for (std::size_t v : t) used[v] = true;
   Symmetry_relation probe = r;
   probe.support.clear();
   find_symmetric_pairs(points, triangles, probe, 0.005, false, 1);
-  return double(probe.support.size()) >= fraction * double(std::count(used.begin(), used.end(), true));
+  const auto used = internal::used_vertices<Input_error>(points, triangles, "symmetry");
+  return double(probe.support.size()) >= fraction * double(used.size());
 }
 
 }  // namespace
@@ -228,6 +236,7 @@ struct Model_resizer::Impl {
   Preparation_timings timings;
   std::vector<Symmetry_relation> symmetries;
   std::vector<Symmetry_constraint> symmetry_constraints;
+  std::vector<Symmetry_use> symmetry_uses;
 
   void prepare_symmetries(const std::vector<std::array<std::int64_t, 4>>& neighbors);
 
@@ -279,6 +288,8 @@ Model_resizer::Model_resizer(const std::vector<Vec3>& points,
 
   if (!(m.options.symmetry_weight >= 0) || !std::isfinite(m.options.symmetry_weight))
     throw Input_error("the symmetry weight must be finite and non-negative");
+  if (!(m.options.mirror_support >= 0 && m.options.mirror_support <= 1))
+    throw Input_error("the mirror support must lie in [0,1]");
   m.symmetries = m.options.symmetries;
   for (Symmetry_relation& r : m.symmetries) {
     snap_to_axes(r, m.options.axis_tolerance);
@@ -352,17 +363,26 @@ void Model_resizer::Impl::prepare_symmetries(
   for (const Symmetry_relation& r : symmetries) {
     if (!(r.weight >= 0) || !std::isfinite(r.weight))
       throw Input_error("symmetry relation weights must be finite and non-negative");
-    if (r.pairs.empty() || kept_by_mirrors(r, options.protective_mesh.mirror_axes, model_box))
+    if (kept_by_mirrors(r, options.protective_mesh.mirror_axes, model_box)) {
+      symmetry_uses.push_back(Symmetry_use::mirrored_mesh);
       continue;
+    }
+    if (r.pairs.empty() || options.symmetry_weight * r.weight == 0) {
+      symmetry_uses.push_back(Symmetry_use::left_out);
+      continue;
+    }
     // What mixes the coordinates lags one iterate behind: with fewer than 3
     // iterations such a relation only pulls towards its fit to the naive
     // scaling (measured before this rule on the barbell turned 45 degrees,
     // its plane given, 1.5 1.5 1: the spheres' anisotropy 0.15 -> 0.23 for
     // a 9% smaller residual; bench/RESULTS.md has it with 5 iterations).
-    if (options.solver.iterations < 3 && !internal::linear_part(r).isDiagonal(1e-12)) {
+    if (options.solver.iterations * options.solver.steps < 3 &&
+        !internal::linear_part(r).isDiagonal(1e-12)) {
+      symmetry_uses.push_back(Symmetry_use::left_out);
       ++mixing_left_out;
       continue;
     }
+    symmetry_uses.push_back(Symmetry_use::term);
     std::vector<Vec3> ends;
     for (const auto& [p, q] : r.pairs) {
       ends.push_back(p);
@@ -381,7 +401,7 @@ void Model_resizer::Impl::prepare_symmetries(
   }
   if (mixing_left_out > 0)
     log("symmetry: " + std::to_string(mixing_left_out) +
-        " relations that mix the axes left out (they need 3 or more iterations)");
+        " relations that mix the axes left out (they need 3 or more iterations or steps)");
 }
 
 // Solves for `scale`, correcting the protective box's target per axis until
@@ -460,6 +480,9 @@ const Preparation_timings& Model_resizer::timings() const { return m_impl->timin
 const Axis_box& Model_resizer::model_box() const { return m_impl->model_box; }
 const std::vector<Symmetry_relation>& Model_resizer::symmetries() const {
   return m_impl->symmetries;
+}
+const std::vector<Symmetry_use>& Model_resizer::symmetry_uses() const {
+  return m_impl->symmetry_uses;
 }
 
 }  // namespace Content_aware_resizing_3

@@ -1,5 +1,6 @@
 // Copyright (c) 2026 The Content_aware_resizing_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Content_aware_resizing_3/internal/eigen_conversions.h>
 #include <CGAL/Content_aware_resizing_3/quality.h>
 
 #include <Eigen/Dense>
@@ -11,7 +12,7 @@
 namespace CGAL {
 namespace Content_aware_resizing_3 {
 namespace {
-Eigen::Vector3d vec(const Vec3& p) { return {p[0], p[1], p[2]}; }
+using internal::vec;
 }  // namespace
 
 std::vector<Vec3> naive_scaling(const std::vector<Vec3>& points, const Vec3& scale) {

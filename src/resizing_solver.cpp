@@ -201,6 +201,13 @@ struct Resizing_solver::Impl {
   // to the rest positions (the later steps), so that both leave a unit
   // target in place.
   Symmetry_values rest_asymmetry, fitted_rest_asymmetry;
+  /// the rows' values that keep the rest maps and asymmetry at box `scale`
+  Symmetry_values scaled_rest_asymmetry(const Vec3& scale) const {
+    Symmetry_values values = rest_asymmetry;
+    for (auto& relation : values)
+      for (Eigen::Vector3d& v : relation) v = v.cwiseProduct(vec(scale));
+    return values;
+  }
 
   // One system per coordinate. Its unknowns are the free mesh vertices and
   // the symmetries' affine parts, numbered after the mesh vertices.
@@ -593,7 +600,7 @@ Solve_result Resizing_solver::solve(const Vec3& scale,
   const double smallest_scale = 1e-2 * std::min({scale[0], scale[1], scale[2]});
 
   if (m.options.energy == Energy::paper) {
-    m.global_step(scale, constraint_values, {}, {}, x);
+    m.global_step(scale, constraint_values, {}, m.scaled_rest_asymmetry(scale), x);
   } else {
     std::vector<Eigen::Matrix3d> targets(m.mesh.tets.size());
     for (int step = 1; step <= m.options.steps; ++step) {
@@ -620,9 +627,7 @@ Solve_result Resizing_solver::solve(const Vec3& scale,
           std::fill(targets.begin(), targets.end(), s0 * Eigen::Matrix3d::Identity());
           // symmetries that mix coordinates are first fitted to the naive
           // scaling; the others keep their rest maps and asymmetry
-          Impl::Symmetry_values symmetry = m.rest_asymmetry;
-          for (auto& relation : symmetry)
-            for (Eigen::Vector3d& v : relation) v = v.cwiseProduct(vec(s));
+          Impl::Symmetry_values symmetry = m.scaled_rest_asymmetry(s);
           if (!m.symmetries_are_diagonal()) {
             const Axis_box box = m.mesh.box.scaled(s);
             std::vector<Vec3> naive = x;

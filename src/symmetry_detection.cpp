@@ -1061,7 +1061,11 @@ Welded welded(const std::vector<Vec3>& points,
   std::map<Vec3, std::size_t> first;
   std::vector<std::size_t> representative(points.size());
   for (std::size_t v = 0; v < points.size(); ++v) {
-    representative[v] = first.emplace(points[v], v).first->second;
+    const Vec3& p = points[v];
+    // NaN has no order; a non-finite vertex stays its own (the Surface
+    // rejects it if a triangle uses it)
+    const bool finite = std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
+    representative[v] = finite ? first.emplace(p, v).first->second : v;
     w.copies[representative[v]].push_back(v);
   }
   for (const auto& t : triangles) {
@@ -1302,10 +1306,6 @@ Symmetry_relation fit_rigid_pair(const std::vector<Vec3>& points,
         if (!std::isfinite(c)) throw Input_error("rigid pair: a vertex is not finite");
     }
   if (!(tolerance > 0)) throw Input_error("rigid pair: the tolerance must be positive");
-  std::vector<std::size_t> sorted_from = from, sorted_to = to;
-  std::sort(sorted_from.begin(), sorted_from.end());
-  std::sort(sorted_to.begin(), sorted_to.end());
-  if (sorted_from == sorted_to) throw Input_error("rigid pair: the two regions are the same");
   const Point_tree from_tree = tree_of(points, from), to_tree = tree_of(points, to);
   const Principal_axes a = principal_axes(points, from), b = principal_axes(points, to);
   // a motion is determined by three points not on a line
@@ -1343,6 +1343,11 @@ Symmetry_relation fit_rigid_pair(const std::vector<Vec3>& points,
   if (!(best_residual <= tolerance * diagonal))
     throw Input_error("rigid pair: the regions are not congruent (RMS residual " +
                       std::to_string(best_residual / diagonal) + " of the diagonal)");
+  // the same region twice, or two that overlap so much that the identity
+  // relates them, would give a relation that keeps nothing
+  const Vector moved = mat(best.rotation) * a.centroid + vec(best.translation) - a.centroid;
+  if (Eigen::AngleAxisd(mat(best.rotation)).angle() < 1e-6 && moved.norm() < tolerance * diagonal)
+    throw Input_error("rigid pair: the regions coincide (the motion between them is the identity)");
   best.support = from;
   best.support.insert(best.support.end(), to.begin(), to.end());
   std::sort(best.support.begin(), best.support.end());

@@ -320,7 +320,8 @@ namespace {
 
 // The term keeps each pair's asymmetry as it was: with every relation the
 // car's detection gives (partial and approximate ones too), a unit target
-// leaves the model where it is.
+// leaves the model where it is, with the paper's energy (one solve) and
+// with the similarity energy (3 iterations, so the mixing relations count).
 TEST(SymmetryTerm, AUnitTargetLeavesTheModelInPlace) {
   const CAR::Scene car = CAR::make_car();
   const auto triangles = CAR::triangulate_polygons(car.soup).triangles;
@@ -332,12 +333,14 @@ TEST(SymmetryTerm, AUnitTargetLeavesTheModelInPlace) {
   ASSERT_GT(options.symmetries.size(), 3u);
   for (int iterations : {1, 3}) {
     options.solver.iterations = iterations;
+    options.solver.energy = iterations == 1 ? CAR::Energy::paper : CAR::Energy::similarity;
     const CAR::Model_resizer resizer(car.soup.points, triangles, importance, options);
     const auto result = resizer.resize({1, 1, 1});
     double largest = 0;
     for (std::size_t v = 0; v < car.soup.points.size(); ++v)
       largest = std::max(largest, distance(result.points[v], car.soup.points[v]));
-    EXPECT_LT(largest, 1e-9 * resizer.model_box().diagonal()) << iterations << " iterations";
+    EXPECT_LT(largest, 1e-9 * resizer.model_box().diagonal())
+        << iterations << " iterations, energy " << int(options.solver.energy);
   }
 }
 

@@ -203,6 +203,12 @@ TEST(RigidPair, TwoWheelsAreRelatedByTheirTranslation) {
 
 TEST(RigidPair, RegionsThatAreNotCongruentAreRefused) {
   const Model model("car");
+  // a region and itself, with or without a repeated vertex: the identity
+  const auto wheel = model.part("wheel_rear_left");
+  auto repeated = wheel;
+  repeated.push_back(wheel.front());
+  EXPECT_THROW(CAR::fit_rigid_pair(model.points(), wheel, wheel), CAR::Input_error);
+  EXPECT_THROW(CAR::fit_rigid_pair(model.points(), wheel, repeated), CAR::Input_error);
   EXPECT_THROW(
       CAR::fit_rigid_pair(model.points(), model.part("wheel_rear_left"), model.part("cabin")),
       CAR::Input_error);
@@ -279,4 +285,14 @@ TEST(SymmetryDetection, AnAsymmetricModelGivesNoRelation) {
   const CAR::Polygon_soup soup = car3_test::cgal_sample_model("elephant.off");
   EXPECT_TRUE(
       CAR::detect_symmetries(soup.points, CAR::triangulate_polygons(soup).triangles).empty());
+}
+
+// A vertex no triangle uses may be anything, NaN included.
+TEST(SymmetryDetection, UnusedNonFiniteVerticesAreIgnored) {
+  const Model model("barbell");
+  std::vector<CAR::Vec3> points = model.points();
+  points.push_back({std::nan(""), 0, 0});
+  points.push_back({std::nan(""), std::nan(""), std::nan("")});
+  EXPECT_EQ(CAR::detect_symmetries(points, model.triangles).size(),
+            CAR::detect_symmetries(model.points(), model.triangles).size());
 }

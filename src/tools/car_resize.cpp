@@ -80,7 +80,8 @@ std::vector<CAR::Symmetry_relation> model_symmetries(
 CAR::cli::Json symmetry_report(const std::vector<CAR::Symmetry_relation>& relations,
                                std::size_t user_relations, const std::vector<CAR::Vec3>& input,
                                const std::vector<std::array<std::size_t, 3>>& triangles,
-                               const std::vector<CAR::Vec3>* result, const CAR::Vec3& scale) {
+                               const std::vector<CAR::Vec3>* result, const CAR::Vec3& scale,
+                               const std::vector<CAR::Symmetry_use>& uses = {}) {
   using CAR::cli::Json;
   Json list = Json::array();
   for (std::size_t k = 0; k < relations.size(); ++k) {
@@ -97,6 +98,10 @@ CAR::cli::Json symmetry_report(const std::vector<CAR::Symmetry_relation>& relati
         .set("weight", r.weight)
         .set("support_vertices", r.support.size())
         .set("origin", k < user_relations ? "user" : "detected");
+    if (k < uses.size())
+      entry.set("kept_by", uses[k] == CAR::Symmetry_use::term            ? "symmetry term"
+                           : uses[k] == CAR::Symmetry_use::mirrored_mesh ? "mirrored mesh"
+                                                                          : "left out");
     const auto pairs = CAR::symmetric_surface_pairs(input, triangles, r, symmetry_tolerance);
     entry.set("residual_input", CAR::symmetry_residual(input, triangles, r, pairs));
     if (result) {
@@ -346,7 +351,7 @@ int run(const CAR::cli::Options& o) {
                                          resizer.model_box().scaled(o.scale), result));
     report.set("symmetries",
                symmetry_report(symmetries, user_relations, soup.points, faces.triangles,
-                               &result.points, o.scale));
+                               &result.points, o.scale, resizer.symmetry_uses()));
     Json mirrored = Json::array();
     for (int a = 0; a < 3; ++a)
       if (!pm.mirror_vertex[a].empty()) mirrored.push(Json(std::string(1, "xyz"[a])));

@@ -91,6 +91,13 @@ struct Resizing_result {
   double interpolate_seconds = 0;
 };
 
+/// How a resizer keeps a symmetry relation.
+enum class Symmetry_use {
+  term,           ///< by the symmetry term's rows
+  mirrored_mesh,  ///< by the mirrored protective mesh (its mirrors compose to the relation)
+  left_out        ///< not at all: no pairs, weight 0, or it mixes the axes with fewer than 3 solves
+};
+
 /// Time spent building a resizer.
 struct Preparation_timings {
   double tetmesh = 0, embed = 0, transfer = 0, factor = 0;
@@ -126,6 +133,8 @@ class Model_resizer {
   /// the relations the solver keeps, as given or snapped to a mid-plane the
   /// protective mesh is mirrored about
   const std::vector<Symmetry_relation>& symmetries() const;
+  /// how each of `symmetries()` is kept
+  const std::vector<Symmetry_use>& symmetry_uses() const;
 
  private:
   struct Impl;
