@@ -93,6 +93,9 @@ int main(int argc, char** argv) {
         CAR::summarize_anisotropy(soup.points, triangles,
                                   CAR::face_anisotropy(soup.points, naive, triangles), important)
             .mean;
+    std::vector<std::vector<CAR::Surface_pair>> pairs;  // of every relation, on the input
+    for (const auto& r : relations)
+      pairs.push_back(CAR::symmetric_surface_pairs(soup.points, triangles, r));
     for (const Variant& v : variants) {
       CAR::Resizing_options options;
       options.protective_mesh.target_tets = tets;
@@ -113,9 +116,9 @@ int main(int argc, char** argv) {
                   naive_anisotropy, naive_anisotropy / anisotropy, 1e3 * result.mesh.solve_seconds,
                   axes.empty() ? "-" : axes.c_str());
       residuals.emplace_back();
-      for (const auto& r : relations)
-        residuals.back().push_back(CAR::symmetry_residual(
-            result.points, triangles, r, CAR::symmetric_surface_pairs(soup.points, triangles, r)));
+      for (std::size_t k = 0; k < relations.size(); ++k)
+        residuals.back().push_back(
+            CAR::symmetry_residual(result.points, triangles, relations[k], pairs[k]));
     }
     std::printf(
         "\nResidual of each relation over the diagonal (columns: input, naive, then the "
@@ -126,10 +129,9 @@ int main(int argc, char** argv) {
     std::printf("\n");
     for (std::size_t k = 0; k < relations.size(); ++k) {
       const auto& r = relations[k];
-      const auto pairs = CAR::symmetric_surface_pairs(soup.points, triangles, r);
-      std::printf("| %s | %zu | %.2e | %.2e |", describe(r).c_str(), pairs.size(),
-                  CAR::symmetry_residual(soup.points, triangles, r, pairs),
-                  CAR::symmetry_residual(naive, triangles, r, pairs));
+      std::printf("| %s | %zu | %.2e | %.2e |", describe(r).c_str(), pairs[k].size(),
+                  CAR::symmetry_residual(soup.points, triangles, r, pairs[k]),
+                  CAR::symmetry_residual(naive, triangles, r, pairs[k]));
       for (const auto& variant : residuals) std::printf(" %.2e |", variant[k]);
       std::printf("\n");
     }

@@ -1,5 +1,6 @@
 // Copyright (c) 2026 The Content_aware_resizing_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Content_aware_resizing_3/internal/index_point_map.h>
 #include <CGAL/Content_aware_resizing_3/internal/used_vertices.h>
 #include <CGAL/Content_aware_resizing_3/internal/point_grid.h>
 #include <CGAL/Content_aware_resizing_3/mesh_saliency.h>
@@ -83,14 +84,7 @@ Vec3 facing_normal(const Sites& sites, std::size_t s, const Surface_geometry& ge
 using Kernel = CGAL::Simple_cartesian<double>;
 using Point_3 = Kernel::Point_3;
 
-struct Index_point_map {
-  using key_type = std::size_t;
-  using value_type = Point_3;
-  using reference = const Point_3&;
-  using category = boost::readable_property_map_tag;
-  const std::vector<Point_3>* points;
-  friend reference get(const Index_point_map& map, std::size_t i) { return (*map.points)[i]; }
-};
+using Index_point_map = internal::Index_point_map<Point_3>;
 
 using Base_traits = CGAL::Search_traits_3<Kernel>;
 using Knn_traits = CGAL::Search_traits_adapter<std::size_t, Index_point_map, Base_traits>;

@@ -4,6 +4,7 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Content_aware_resizing_3/internal/eigen_conversions.h>
+#include <CGAL/Content_aware_resizing_3/internal/index_point_map.h>
 #include <CGAL/Content_aware_resizing_3/internal/used_vertices.h>
 #include <CGAL/Content_aware_resizing_3/mesh_saliency.h>
 #include <CGAL/Content_aware_resizing_3/surface_geometry.h>
@@ -290,14 +291,7 @@ void classify_samples(Samples& samples, const Principal_curvatures& curvatures,
 // 2 (signature) or 3 (normal)
 template <typename Point, typename Base_traits>
 class Sample_tree {
-  struct Point_map {
-    using key_type = std::size_t;
-    using value_type = Point;
-    using reference = const Point&;
-    using category = boost::readable_property_map_tag;
-    const std::vector<Point>* keys;
-    friend reference get(const Point_map& map, std::size_t i) { return (*map.keys)[i]; }
-  };
+  using Point_map = internal::Index_point_map<Point>;
   using Traits = CGAL::Search_traits_adapter<std::size_t, Point_map, Base_traits>;
   using Distance =
       CGAL::Distance_adapter<std::size_t, Point_map, CGAL::Euclidean_distance<Base_traits>>;

@@ -497,14 +497,17 @@ TEST(WindingNumber, OnAndNearTheSurface) {
 
 // With theta = 0 every triangle is exact: the result is that of
 // mean_value_coordinates_3() up to rounding.
+// A closed test mesh, the signed depth of a point inside it (positive
+// inside) and a box around it, for sampling.
+struct Closed_case {
+  std::string name;
+  Mesh mesh;
+  std::function<double(const Vec3&)> depth;
+  Vec3 lo, hi;
+};
+
 TEST(MeanValueInterpolation, ThetaZeroEqualsExact) {
-  struct Case {
-    std::string name;
-    Mesh mesh;
-    std::function<double(const Vec3&)> depth;
-    Vec3 lo, hi;
-  };
-  const std::vector<Case> cases = {{"sphere",
+  const std::vector<Closed_case> cases = {{"sphere",
                                     sphere({{0.1, -0.2, 0.3}}, 1.3, 2),
                                     [](const Vec3& p) {
                                       return 1.3 - norm(sub(p, {{0.1, -0.2, 0.3}}));
@@ -517,7 +520,7 @@ TEST(MeanValueInterpolation, ThetaZeroEqualsExact) {
                                     [](const Vec3& p) { return torus_depth(p, 1, 0.4); },
                                     {{-1.4, -1.4, -0.4}},
                                     {{1.4, 1.4, 0.4}}}};
-  for (const Case& c : cases) {
+  for (const Closed_case& c : cases) {
     const Interpolator exact(c.mesh.vertices, c.mesh.triangles, 0.0);
     // inside points; outside only for the sphere, where sum_j w_j < 0 stays
     // away from 0
@@ -544,13 +547,7 @@ TEST(MeanValueInterpolation, ThetaZeroEqualsExact) {
 // Linear functions are reproduced inside closed meshes: exactly (to rounding)
 // by the exact path, within the far-field error by the fast one.
 TEST(MeanValueInterpolation, LinearPrecision) {
-  struct Case {
-    std::string name;
-    Mesh mesh;
-    std::function<double(const Vec3&)> depth;
-    Vec3 lo, hi;
-  };
-  const std::vector<Case> cases = {{"sphere",
+  const std::vector<Closed_case> cases = {{"sphere",
                                     sphere(origin, 1, 4),
                                     [](const Vec3& p) { return 1 - norm(p); },
                                     {{-1, -1, -1}},
@@ -562,7 +559,7 @@ TEST(MeanValueInterpolation, LinearPrecision) {
                                     {{-1.4, -1.4, -0.4}},
                                     {{1.4, 1.4, 0.4}}}};
   const Vec3 gradient{{0.3, -0.7, 0.5}};
-  for (const Case& c : cases) {
+  for (const Closed_case& c : cases) {
     const std::vector<Vec3> points = random_points(c.depth, 0.01, c.lo, c.hi, 300, 21);
     const std::vector<double> f = linear_values(c.mesh, gradient, 0.25);
     double exact_error = 0, fast_error = 0;
@@ -620,13 +617,7 @@ TEST(MeanValueInterpolation, WithinRangeInsideConvexMesh) {
 // Measured: sphere (5120 triangles) 1.4e-3 and 9.1e-4, torus (9216) 1.6e-3
 // and 8.3e-4, L shape (4032) 1.3e-3 and 8.6e-4.
 TEST(MeanValueInterpolation, FastAgainstExact) {
-  struct Case {
-    std::string name;
-    Mesh mesh;
-    std::function<double(const Vec3&)> depth;
-    Vec3 lo, hi;
-  };
-  const std::vector<Case> cases = {
+  const std::vector<Closed_case> cases = {
       {"sphere",
        sphere(origin, 1, 4),
        [](const Vec3& p) { return 1 - norm(p); },
@@ -638,7 +629,7 @@ TEST(MeanValueInterpolation, FastAgainstExact) {
        {{-1.4, -1.4, -0.4}},
        {{1.4, 1.4, 0.4}}},
       {"L shape", l_shape(12), l_shape_depth, {{0, 0, 0}}, {{2, 2, 1}}}};
-  for (const Case& c : cases) {
+  for (const Closed_case& c : cases) {
     const std::vector<Vec3> points = random_points(c.depth, 1e-3, c.lo, c.hi, 300, 41);
     const std::vector<std::vector<double>> values = {smooth_values(c.mesh),
                                                      random_values(c.mesh, 9)};

@@ -84,6 +84,7 @@ CAR::cli::Json symmetry_report(const std::vector<CAR::Symmetry_relation>& relati
                                const std::vector<CAR::Symmetry_use>& uses = {}) {
   using CAR::cli::Json;
   Json list = Json::array();
+  const std::vector<CAR::Vec3> naive = result ? CAR::naive_scaling(input, scale) : input;
   for (std::size_t k = 0; k < relations.size(); ++k) {
     const CAR::Symmetry_relation& r = relations[k];
     Json entry = Json::object();
@@ -106,8 +107,7 @@ CAR::cli::Json symmetry_report(const std::vector<CAR::Symmetry_relation>& relati
     entry.set("residual_input", CAR::symmetry_residual(input, triangles, r, pairs));
     if (result) {
       entry.set("residual_result", CAR::symmetry_residual(*result, triangles, r, pairs));
-      entry.set("residual_naive",
-                CAR::symmetry_residual(CAR::naive_scaling(input, scale), triangles, r, pairs));
+      entry.set("residual_naive", CAR::symmetry_residual(naive, triangles, r, pairs));
     }
     list.push(entry);
   }
