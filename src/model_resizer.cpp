@@ -9,8 +9,11 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
+#include <tuple>
 
 namespace CGAL {
 namespace Content_aware_resizing_3 {
@@ -219,6 +222,23 @@ bool is_global(const Symmetry_relation& r, const std::vector<Vec3>& points,
 
 }  // namespace
 
+// The centroid to its place in the resized box, plus the translation; the
+// shape scaled, then turned.
+Region_motion region_motion(const Region_target& target, const std::vector<Vec3>& points,
+                            const Axis_box& model_box, const Vec3& scale) {
+  const Axis_box target_box = model_box.scaled(scale);
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (std::size_t v : target.points) centroid += internal::vec(points[v]);
+  centroid /= double(target.points.size());
+  Region_motion m;
+  for (int a = 0; a < 3; ++a) {
+    m.destination[a] = target_box.center(a) + scale[a] * (centroid(a) - model_box.center(a)) +
+                       target.translation[a];
+    for (int b = 0; b < 3; ++b) m.linear[a][b] = target.scale * target.rotation[a][b];
+  }
+  return m;
+}
+
 void validate_scale(const Vec3& scale) {
   for (int a = 0; a < 3; ++a)
     if (!std::isfinite(scale[a]) || !(scale[a] > 0) || scale[a] > 1000)
@@ -226,25 +246,144 @@ void validate_scale(const Vec3& scale) {
                         " must be finite, positive and at most 1000");
 }
 
+namespace {
+
+void validate_options(const Resizing_options& o) {
+  if (!(o.protective_mesh.margin > 0) || o.protective_mesh.margin > 10)
+    throw Input_error("margin must be positive and at most 10");
+  if (!(o.exterior_importance >= 0 && o.exterior_importance <= 1))
+    throw Input_error("exterior importance must lie in [0,1]");
+  if (!(o.extent_tolerance > 0) || o.extent_iterations < 1)
+    throw Input_error("extent tolerance must be positive, with at least one iteration");
+  if (!(o.symmetry_weight >= 0) || !std::isfinite(o.symmetry_weight))
+    throw Input_error("the symmetry weight must be finite and non-negative");
+  if (!(o.mirror_support >= 0 && o.mirror_support <= 1))
+    throw Input_error("the mirror support must lie in [0,1]");
+  for (const Symmetry_relation& r : o.symmetries)
+    if (!(r.weight >= 0) || !std::isfinite(r.weight))
+      throw Input_error("symmetry relation weights must be finite and non-negative");
+}
+
+void validate_importance(const std::vector<double>& importance, std::size_t points) {
+  if (importance.size() != points)
+    throw std::invalid_argument("Model_resizer: one importance value per point expected");
+  for (double w : importance)
+    if (!(w >= 0 && w <= 1)) throw Input_error("importance values must lie in [0,1]");
+}
+
+bool same_relations(const std::vector<Symmetry_relation>& a,
+                    const std::vector<Symmetry_relation>& b) {
+  auto key = [](const Symmetry_relation& r) {
+    return std::tie(r.type, r.normal, r.offset, r.rotation, r.translation, r.pairs, r.weight);
+  };
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(),
+                    [&](const auto& x, const auto& y) { return key(x) == key(y); });
+}
+
+// whether the region targets differ only in their motions
+bool same_regions(const std::vector<Region_target>& a, const std::vector<Region_target>& b) {
+  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const auto& x, const auto& y) {
+    return x.points == y.points && x.weight == y.weight;
+  });
+}
+
+// The tetrahedra of a region of the model: those that share a vertex with
+// a tetrahedron containing one of the region's `samples` (the shell, the
+// tetrahedra the transfer makes important through their vertices), and
+// those the shell encloses: every one that a walk from the box boundary,
+// not crossing the shell, cannot reach.
+std::vector<std::size_t> region_tets(const Protective_mesh& mesh, const Embedding& samples,
+                                     const std::vector<std::array<std::int64_t, 4>>& neighbors) {
+  std::vector<bool> shell_vertex(mesh.points.size(), false);
+  for (std::size_t t : samples.tet)
+    for (std::size_t v : mesh.tets[t]) shell_vertex[v] = true;
+  std::vector<char> state(neighbors.size(), 0);  // 1 shell, 2 reached from outside
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    for (std::size_t v : mesh.tets[t])
+      if (shell_vertex[v]) state[t] = 1;
+  std::vector<std::size_t> stack;
+  for (std::size_t t = 0; t < neighbors.size(); ++t)
+    if (state[t] == 0 && std::count(neighbors[t].begin(), neighbors[t].end(), -1) > 0) {
+      state[t] = 2;
+      stack.push_back(t);
+    }
+  while (!stack.empty()) {
+    const std::size_t t = stack.back();
+    stack.pop_back();
+    for (std::int64_t n : neighbors[t])
+      if (n >= 0 && state[std::size_t(n)] == 0) {
+        state[std::size_t(n)] = 2;
+        stack.push_back(std::size_t(n));
+      }
+  }
+  std::vector<std::size_t> region;
+  for (std::size_t t = 0; t < neighbors.size(); ++t)
+    if (state[t] != 2) region.push_back(t);
+  return region;
+}
+
+}  // namespace
+
 struct Model_resizer::Impl {
+  // the model and the settings, as given
+  std::vector<Vec3> points;
+  std::vector<std::array<std::size_t, 3>> triangles;
+  std::vector<double> importance;
   Resizing_options options;
+  std::vector<Region_target> region_targets;
+
+  // what is built from them, in the order of the data flow
   Axis_box model_box;
+  std::vector<Symmetry_relation> symmetries;  // snapped and closed under the mirrors
+  Protective_mesh_options mesh_options;       // with the mirror axes
   Protective_mesh mesh;
-  Embedding embedding;  // of the model's points
+  std::vector<std::array<std::int64_t, 4>> neighbors;
+  // of the model's points and samples on its large faces, and of its points
+  Embedding sample_embedding, embedding;
   std::vector<double> mesh_importance;
-  std::unique_ptr<Resizing_solver> solver;
-  Preparation_timings timings;
-  std::vector<Symmetry_relation> symmetries;
   std::vector<Symmetry_constraint> symmetry_constraints;
   std::vector<Symmetry_use> symmetry_uses;
+  std::vector<Region_constraint> region_constraints;
+  std::unique_ptr<Resizing_solver> solver;
+  Preparation_timings timings;
 
-  void prepare_symmetries(const std::vector<std::array<std::int64_t, 4>>& neighbors);
+  void prepare_relations();
+  void build_mesh();
+  void transfer();
+  void prepare_symmetries();
+  void prepare_regions();
+  void factor() {
+    log("factorisation");
+    solver = make_solver(schedule(), options.contrast);
+    timings.factor = solver->factor_seconds();
+  }
+  // A turned region needs rotation-aware local steps: with pure-scale
+  // targets the space around it can only shear, which folds tetrahedra
+  // (the car's rear wheel turned 30 degrees about its axle folded, and the
+  // retry's lower contrast let the other wheels' shape error grow 8x;
+  // bench/RESULTS.md)
+  Solver_options schedule() const {
+    Solver_options s = options.solver;
+    for (const Region_target& t : region_targets)
+      if (internal::mat(t.rotation) != Eigen::Matrix3d::Identity()) {
+        s.rotations = true;
+        s.iterations = std::max(s.iterations, 2);
+      }
+    return s;
+  }
+  /// everything after the protective mesh
+  void build_system() {
+    transfer();
+    prepare_regions();
+    prepare_symmetries();
+    factor();
+  }
 
   void log(const std::string& message) const {
     if (options.log) options.log(message);
   }
   Solver_options retry_options(int attempt) const {
-    Solver_options s = options.solver;
+    Solver_options s = schedule();
     s.smoothness *= std::pow(4.0, attempt);
     s.steps *= 1 << attempt;
     return s;
@@ -256,11 +395,25 @@ struct Model_resizer::Impl {
   double retry_contrast(int attempt) const {
     return std::pow(options.contrast, 1 - 2.0 * attempt / (3.0 * std::max(options.retries, 1)));
   }
-  Resizing_result solve_to_extent(const Resizing_solver& solver, const Vec3& scale) const;
+  std::vector<Region_motion> region_motions(const Vec3& scale) const;
+  // The box whose extent the resizing meets: of the points in no region
+  // target (all points if every one is in one), since a region moved or
+  // grown on request may leave the box (lifting the barbell's right sphere
+  // by 1.5% of the diagonal folded as the correction squeezed the box
+  // back to the requested height)
+  std::vector<std::size_t> extent_points;
+  Axis_box extent_box(const std::vector<Vec3>& positions) const {
+    if (extent_points.empty()) return bounding_box(positions);
+    std::vector<Vec3> subset;
+    for (std::size_t v : extent_points) subset.push_back(positions[v]);
+    return bounding_box(subset);
+  }
+  /// `last_valid`: the last fold-free solve, if a later one folded
+  Resizing_result solve_to_extent(const Resizing_solver& solver, const Vec3& scale,
+                                  std::optional<Resizing_result>& last_valid) const;
   std::unique_ptr<Resizing_solver> make_solver(const Solver_options& s, double contrast) const {
-    return std::make_unique<Resizing_solver>(mesh, mesh_importance, contrast,
-                                             std::vector<Point_constraint>(), s,
-                                             symmetry_constraints);
+    return std::make_unique<Resizing_solver>(mesh, mesh_importance, contrast, region_constraints,
+                                             s, symmetry_constraints);
   }
 };
 
@@ -269,101 +422,124 @@ Model_resizer::Model_resizer(const std::vector<Vec3>& points,
                              const std::vector<double>& importance, Resizing_options options)
     : m_impl(std::make_unique<Impl>()) {
   Impl& m = *m_impl;
-  m.options = std::move(options);
   if (points.empty()) throw Input_error("the model has no points");
-  if (importance.size() != points.size())
-    throw std::invalid_argument("Model_resizer: one importance value per point expected");
-  for (double w : importance)
-    if (!(w >= 0 && w <= 1)) throw Input_error("importance values must lie in [0,1]");
-  if (!(m.options.protective_mesh.margin > 0) || m.options.protective_mesh.margin > 10)
-    throw Input_error("margin must be positive and at most 10");
-  if (!(m.options.exterior_importance >= 0 && m.options.exterior_importance <= 1))
-    throw Input_error("exterior importance must lie in [0,1]");
-  if (!(m.options.extent_tolerance > 0) || m.options.extent_iterations < 1)
-    throw Input_error("extent tolerance must be positive, with at least one iteration");
+  validate_importance(importance, points.size());
+  validate_options(options);
+  m.points = points;
+  m.triangles = triangles;
+  m.importance = importance;
+  m.options = std::move(options);
   m.model_box = bounding_box(points);
   const double diagonal = m.model_box.diagonal();
   if (!(diagonal > 0) || !std::isfinite(diagonal))
     throw Input_error("the model has no extent (all points coincide)");
+  m.prepare_relations();
+  m.build_mesh();
+  m.build_system();
+}
 
-  if (!(m.options.symmetry_weight >= 0) || !std::isfinite(m.options.symmetry_weight))
-    throw Input_error("the symmetry weight must be finite and non-negative");
-  if (!(m.options.mirror_support >= 0 && m.options.mirror_support <= 1))
-    throw Input_error("the mirror support must lie in [0,1]");
-  m.symmetries = m.options.symmetries;
-  for (Symmetry_relation& r : m.symmetries) {
-    snap_to_axes(r, m.options.axis_tolerance);
-    const int a = mid_plane_axis(r, m.model_box, m.options.axis_tolerance);
-    if (a < 0 || !m.options.mirror_mesh || !is_global(r, points, triangles, m.options.mirror_support))
+Model_resizer::~Model_resizer() = default;
+Model_resizer::Model_resizer(Model_resizer&&) noexcept = default;
+Model_resizer& Model_resizer::operator=(Model_resizer&&) noexcept = default;
+
+// Snaps the relations to the axes and mirrors the protective mesh about
+// the global mid-planes among them.
+void Model_resizer::Impl::prepare_relations() {
+  mesh_options = options.protective_mesh;
+  symmetries = options.symmetries;
+  for (Symmetry_relation& r : symmetries) {
+    snap_to_axes(r, options.axis_tolerance);
+    const int a = mid_plane_axis(r, model_box, options.axis_tolerance);
+    if (a < 0 || !options.mirror_mesh || !is_global(r, points, triangles, options.mirror_support))
       continue;
-    m.options.protective_mesh.mirror_axes[a] = true;
+    mesh_options.mirror_axes[a] = true;
     r.normal = {0, 0, 0};
     r.normal[a] = 1;
-    r.offset = m.model_box.center(a);
+    r.offset = model_box.center(a);
   }
-  close_under_mirrors(m.symmetries, m.options.protective_mesh.mirror_axes, m.model_box);
+  close_under_mirrors(symmetries, mesh_options.mirror_axes, model_box);
+}
 
+void Model_resizer::Impl::build_mesh() {
+  const double diagonal = model_box.diagonal();
   Polygon_soup soup{points, {}};
   for (const auto& t : triangles) soup.polygons.push_back({t[0], t[1], t[2]});
   const Importance_samples samples = sample_importance(soup, importance, sample_spacing * diagonal);
 
-  m.log("protective mesh");
+  log("protective mesh");
   auto t0 = std::chrono::steady_clock::now();
-  m.mesh = make_protective_mesh(m.model_box.enlarged(m.options.protective_mesh.margin), diagonal,
-                                samples.points, samples.importance, m.options.protective_mesh);
-  m.timings.tetmesh = seconds_since(t0);
+  mesh = make_protective_mesh(model_box.enlarged(mesh_options.margin), diagonal, samples.points,
+                              samples.importance, mesh_options);
+  timings.tetmesh = seconds_since(t0);
 
-  m.log("embedding");
+  log("embedding");
   t0 = std::chrono::steady_clock::now();
-  const auto neighbors = tet_neighbors(m.mesh.tets);
-  const Embedding sample_embedding = embed_points(m.mesh, neighbors, samples.points);
-  m.embedding.tet.assign(sample_embedding.tet.begin(),
-                         sample_embedding.tet.begin() + points.size());
-  m.embedding.weights.assign(sample_embedding.weights.begin(),
-                             sample_embedding.weights.begin() + points.size());
-  m.timings.embed = seconds_since(t0);
+  neighbors = tet_neighbors(mesh.tets);
+  sample_embedding = embed_points(mesh, neighbors, samples.points);
+  embedding.tet.assign(sample_embedding.tet.begin(), sample_embedding.tet.begin() + points.size());
+  embedding.weights.assign(sample_embedding.weights.begin(),
+                           sample_embedding.weights.begin() + points.size());
+  timings.embed = seconds_since(t0);
+}
 
-  t0 = std::chrono::steady_clock::now();
-  if (m.options.transfer == Importance_transfer::neighbourhood) {
-    m.mesh_importance = transfer_importance(m.mesh, sample_embedding, samples.importance);
+void Model_resizer::Impl::transfer() {
+  const auto t0 = std::chrono::steady_clock::now();
+  const double diagonal = model_box.diagonal();
+  Polygon_soup soup{points, {}};
+  for (const auto& t : triangles) soup.polygons.push_back({t[0], t[1], t[2]});
+  // the samples' places do not depend on the importance: only their values
+  const std::vector<double> sample_values =
+      sample_importance(soup, importance, sample_spacing * diagonal).importance;
+  if (options.transfer == Importance_transfer::neighbourhood) {
+    mesh_importance = transfer_importance(mesh, sample_embedding, sample_values);
   } else {
     const Closed_components closed = closed_components(points, triangles);
-    if (m.options.transfer == Importance_transfer::mean_value) {
-      m.mesh_importance = transfer_importance_mean_value(m.mesh, points, triangles, closed,
-                                                         importance, m.options.exterior_importance,
-                                                         sample_embedding, samples.importance);
+    if (options.transfer == Importance_transfer::mean_value) {
+      mesh_importance =
+          transfer_importance_mean_value(mesh, points, triangles, closed, importance,
+                                         options.exterior_importance, sample_embedding, sample_values);
     } else {
       std::vector<bool> open(triangles.size());
       for (std::size_t t = 0; t < triangles.size(); ++t) open[t] = !closed.triangle_is_closed[t];
       const auto [open_soup, open_importance] = sub_soup(points, triangles, importance, open);
       const Importance_samples open_samples =
           sample_importance(open_soup, open_importance, sample_spacing * diagonal);
-      m.mesh_importance = transfer_importance_mean_value(
-          m.mesh, points, triangles, closed, importance, m.options.exterior_importance,
-          embed_points(m.mesh, neighbors, open_samples.points), open_samples.importance);
+      mesh_importance = transfer_importance_mean_value(
+          mesh, points, triangles, closed, importance, options.exterior_importance,
+          embed_points(mesh, neighbors, open_samples.points), open_samples.importance);
     }
   }
   // a mirrored mesh gets mirrored importance, so that the energy is symmetric
-  for (const auto& mirror : m.mesh.mirror_vertex)
+  for (const auto& mirror : mesh.mirror_vertex)
     for (std::size_t v = 0; v < mirror.size(); ++v)
-      m.mesh_importance[v] = std::max(m.mesh_importance[v], m.mesh_importance[mirror[v]]);
-  m.timings.transfer = seconds_since(t0);
-  m.prepare_symmetries(neighbors);
-
-  m.log("factorisation");
-  m.solver = m.make_solver(m.options.solver, m.options.contrast);
-  m.timings.factor = m.solver->factor_seconds();
+      mesh_importance[v] = std::max(mesh_importance[v], mesh_importance[mirror[v]]);
+  timings.transfer = seconds_since(t0);
 }
 
-Model_resizer::~Model_resizer() = default;
-
-void Model_resizer::Impl::prepare_symmetries(
-    const std::vector<std::array<std::int64_t, 4>>& neighbors) {
+void Model_resizer::Impl::prepare_symmetries() {
+  symmetry_constraints.clear();
+  symmetry_uses.clear();
+  // The user's targets govern their regions and what a region drags along:
+  // a pair with an end there would pull a turned part back, or tie the
+  // dragged neighbourhood to its unmoved partner (the car's rear wheel
+  // turned 30 degrees folded the body around it with pairs excluded only
+  // in the region's tetrahedra). A region's neighbourhood is its box
+  // enlarged by half its diagonal on every side.
+  std::vector<Axis_box> neighbourhoods;
+  for (const Region_target& target : region_targets) {
+    std::vector<Vec3> region;
+    for (std::size_t v : target.points) region.push_back(points[v]);
+    neighbourhoods.push_back(bounding_box(region).enlarged(0.5));
+  }
+  auto near_a_region = [&](const Vec3& p) {
+    return std::any_of(neighbourhoods.begin(), neighbourhoods.end(), [&](const Axis_box& b) {
+      return p[0] >= b.min[0] && p[0] <= b.max[0] && p[1] >= b.min[1] && p[1] <= b.max[1] &&
+             p[2] >= b.min[2] && p[2] <= b.max[2];
+    });
+  };
   std::size_t mixing_left_out = 0;
   for (const Symmetry_relation& r : symmetries) {
-    if (!(r.weight >= 0) || !std::isfinite(r.weight))
-      throw Input_error("symmetry relation weights must be finite and non-negative");
-    if (kept_by_mirrors(r, options.protective_mesh.mirror_axes, model_box)) {
+    if (kept_by_mirrors(r, mesh_options.mirror_axes, model_box)) {
       symmetry_uses.push_back(Symmetry_use::mirrored_mesh);
       continue;
     }
@@ -382,7 +558,6 @@ void Model_resizer::Impl::prepare_symmetries(
       ++mixing_left_out;
       continue;
     }
-    symmetry_uses.push_back(Symmetry_use::term);
     std::vector<Vec3> ends;
     for (const auto& [p, q] : r.pairs) {
       ends.push_back(p);
@@ -395,25 +570,228 @@ void Model_resizer::Impl::prepare_symmetries(
     const Embedding e = embed_points(mesh, neighbors, ends);
     Symmetry_constraint k{r, {}, options.symmetry_weight * r.weight};
     for (std::size_t i = 0; i < r.pairs.size(); ++i)
-      k.pairs.push_back({Embedded_point{mesh.tets[e.tet[2 * i]], e.weights[2 * i]},
-                         Embedded_point{mesh.tets[e.tet[2 * i + 1]], e.weights[2 * i + 1]}});
-    symmetry_constraints.push_back(std::move(k));
+      if (!near_a_region(r.pairs[i][0]) && !near_a_region(r.pairs[i][1]))
+        k.pairs.push_back({Embedded_point{mesh.tets[e.tet[2 * i]], e.weights[2 * i]},
+                           Embedded_point{mesh.tets[e.tet[2 * i + 1]], e.weights[2 * i + 1]}});
+    symmetry_uses.push_back(k.pairs.empty() ? Symmetry_use::left_out : Symmetry_use::term);
+    if (!k.pairs.empty()) symmetry_constraints.push_back(std::move(k));
   }
   if (mixing_left_out > 0)
     log("symmetry: " + std::to_string(mixing_left_out) +
         " relations that mix the axes left out (they need 3 or more iterations or steps)");
 }
 
+// Each region's points, embedded, and its tetrahedra: those its triangles'
+// samples lie in and those they enclose.
+void Model_resizer::Impl::prepare_regions() {
+  region_constraints.clear();
+  std::vector<bool> targeted(points.size(), false);
+  for (const Region_target& target : region_targets)
+    for (std::size_t v : target.points) targeted[v] = true;
+  extent_points.clear();
+  if (!region_targets.empty())
+    for (std::size_t v = 0; v < points.size(); ++v)
+      if (!targeted[v]) extent_points.push_back(v);
+  for (const Region_target& target : region_targets) {
+    Region_constraint k;
+    std::vector<bool> in_region(points.size(), false);
+    for (std::size_t v : target.points) {
+      in_region[v] = true;
+      k.points.push_back({mesh.tets[embedding.tet[v]], embedding.weights[v]});
+    }
+    std::vector<bool> keep(triangles.size());
+    for (std::size_t t = 0; t < triangles.size(); ++t)
+      keep[t] = in_region[triangles[t][0]] && in_region[triangles[t][1]] && in_region[triangles[t][2]];
+    const auto region_soup = sub_soup(points, triangles, importance, keep).first;
+    std::vector<Vec3> samples;
+    for (std::size_t v : target.points) samples.push_back(points[v]);
+    const auto face_samples =
+        sample_importance(region_soup, std::vector<double>(region_soup.points.size(), 0.0),
+                          sample_spacing * model_box.diagonal())
+            .points;
+    samples.insert(samples.end(), face_samples.begin(), face_samples.end());
+    k.tets = region_tets(mesh, embed_points(mesh, neighbors, samples), neighbors);
+    k.weight = target.weight * options.contrast;
+    region_constraints.push_back(std::move(k));
+  }
+}
+
+std::vector<Region_motion> Model_resizer::Impl::region_motions(const Vec3& scale) const {
+  std::vector<Region_motion> motions;
+  for (const Region_target& target : region_targets)
+    motions.push_back(region_motion(target, points, model_box, scale));
+  return motions;
+}
+
+Update_cost Model_resizer::set_region_targets(std::vector<Region_target> targets) {
+  Impl& m = *m_impl;
+  std::vector<bool> used(m.points.size(), false);
+  for (const Region_target& t : targets) {
+    if (t.points.empty()) throw Input_error("a region target selects no point");
+    for (std::size_t v : t.points) {
+      if (v >= m.points.size()) throw Input_error("a region target's point is out of range");
+      if (used[v])
+        throw Input_error("point " + std::to_string(v) + " is in two region targets");
+      used[v] = true;
+    }
+    if (!(t.scale > 0) || !std::isfinite(t.scale) || !(t.weight > 0) || !std::isfinite(t.weight))
+      throw Input_error("region scales and weights must be finite and positive");
+    const Eigen::Matrix3d R = internal::mat(t.rotation);
+    if (!((R * R.transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-6 &&
+          R.determinant() > 0))
+      throw Input_error("a region target's rotation is not a rotation");
+  }
+  const bool same = same_regions(targets, m.region_targets);
+  m.region_targets = std::move(targets);
+  if (same) {
+    const Solver_options s = m.schedule();
+    m.solver->set_schedule(s.steps, s.iterations, s.rotations);
+    return Update_cost::re_solve;
+  }
+  m.prepare_regions();
+  m.prepare_symmetries();
+  m.factor();
+  return Update_cost::refactor;
+}
+
+Update_cost Model_resizer::set_importance(std::vector<double> importance) {
+  Impl& m = *m_impl;
+  validate_importance(importance, m.points.size());
+  m.importance = std::move(importance);
+  m.build_system();
+  return Update_cost::refactor;
+}
+
+Update_cost Model_resizer::set_options(Resizing_options options) {
+  Impl& m = *m_impl;
+  validate_options(options);
+  const Resizing_options& o = m.options;
+  const auto& a = o.protective_mesh;
+  const auto& b = options.protective_mesh;
+  const bool new_mesh = a.margin != b.margin || a.target_tets != b.target_tets ||
+                        a.refinement != b.refinement || a.grading != b.grading ||
+                        a.mirror_axes != b.mirror_axes || o.mirror_mesh != options.mirror_mesh ||
+                        o.mirror_support != options.mirror_support ||
+                        o.axis_tolerance != options.axis_tolerance ||
+                        !same_relations(o.symmetries, options.symmetries);
+  const auto& s = o.solver;
+  const auto& t = options.solver;
+  const bool new_system =
+      s.energy != t.energy || s.smoothness != t.smoothness || s.steps != t.steps ||
+      s.iterations != t.iterations || s.rotations != t.rotations ||
+      s.frame_alignment != t.frame_alignment || o.contrast != options.contrast ||
+      o.transfer != options.transfer || o.exterior_importance != options.exterior_importance ||
+      o.symmetry_weight != options.symmetry_weight;
+  m.options = std::move(options);
+  if (new_mesh) {
+    m.prepare_relations();
+    m.build_mesh();
+    m.build_system();
+    return Update_cost::rebuild;
+  }
+  if (!new_system) return Update_cost::re_solve;
+  m.build_system();
+  return Update_cost::refactor;
+}
+
+const Resizing_options& Model_resizer::options() const { return m_impl->options; }
+const std::vector<Region_target>& Model_resizer::region_targets() const {
+  return m_impl->region_targets;
+}
+
+Model_resizer::Model_resizer() : m_impl(std::make_unique<Impl>()) {}
+
+Model_resizer Model_resizer::continued(const Resizing_result& result,
+                                       std::vector<double> importance) const {
+  const Impl& m = *m_impl;
+  if (result.points.size() != m.points.size() ||
+      result.mesh.positions.size() != m.mesh.points.size())
+    throw std::invalid_argument("Model_resizer::continued: a result of this resizer expected");
+  validate_importance(importance, m.points.size());
+  Model_resizer next;
+  Impl& n = *next.m_impl;
+  n.points = result.points;
+  n.triangles = m.triangles;
+  n.importance = std::move(importance);
+  n.options = m.options;
+  n.model_box = bounding_box(n.points);
+  n.mesh = m.mesh;
+  n.mesh.points = result.mesh.positions;
+  n.mesh.box = m.mesh.box.scaled(result.box_scale);
+  n.mesh.min_dihedral_deg = 180;
+  for (const auto& t : n.mesh.tets) {
+    const auto& P = n.mesh.points;
+    n.mesh.min_dihedral_deg =
+        std::min(n.mesh.min_dihedral_deg, min_dihedral_angle_deg(P[t[0]], P[t[1]], P[t[2]], P[t[3]]));
+  }
+  // A mirror stays only if the deformed mesh is still its mirror image
+  // within 1e-4 of the diagonal, the residual a kept symmetry is allowed
+  // (the car's mesh at 1.3 1 1 is symmetric to 4e-5 about x, 3e-13 about
+  // y: the rows of its partial relations are not exactly symmetric)
+  n.mesh_options = m.mesh_options;
+  const double tolerance = 1e-4 * n.mesh.box.diagonal();
+  for (int a = 0; a < 3; ++a) {
+    auto& mirror = n.mesh.mirror_vertex[a];
+    bool symmetric = true;
+    for (std::size_t v = 0; v < mirror.size() && symmetric; ++v) {
+      Vec3 image = n.mesh.points[v];
+      image[a] = 2 * n.mesh.box.center(a) - image[a];
+      for (int b = 0; b < 3; ++b)
+        symmetric = symmetric && std::abs(image[b] - n.mesh.points[mirror[v]][b]) <= tolerance;
+    }
+    if (!symmetric) mirror.clear();
+    n.mesh_options.mirror_axes[a] = !mirror.empty();
+  }
+  n.neighbors = m.neighbors;
+  n.sample_embedding = m.sample_embedding;
+  n.embedding = m.embedding;
+  // the relations, their pairs moved with the space and the maps refitted
+  for (const Symmetry_relation& r : m.symmetries) {
+    std::vector<Vec3> ends;
+    for (const auto& [p, q] : r.pairs) {
+      ends.push_back(p);
+      ends.push_back(q);
+    }
+    const std::vector<Vec3> moved =
+        embed_points(m.mesh, m.neighbors, ends).interpolate(m.mesh, result.mesh.positions);
+    Symmetry_relation carried = r;
+    for (std::size_t k = 0; k < r.pairs.size(); ++k) carried.pairs[k] = {moved[2 * k], moved[2 * k + 1]};
+    if (!carried.pairs.empty()) fit_transformation(carried, carried.pairs);
+    snap_to_axes(carried, n.options.axis_tolerance);
+    n.symmetries.push_back(std::move(carried));
+  }
+  n.options.symmetries = n.symmetries;
+  n.build_system();
+  return next;
+}
+
+std::vector<Vec3> Model_resizer::carry(const std::vector<Vec3>& points,
+                                       const Resizing_result& result) const {
+  const Impl& m = *m_impl;
+  for (const Vec3& p : points)
+    for (int a = 0; a < 3; ++a)
+      if (!(p[a] >= m.mesh.box.min[a] && p[a] <= m.mesh.box.max[a]))
+        throw Input_error("a carried point lies outside the protective box (raise the margin)");
+  return embed_points(m.mesh, m.neighbors, points).interpolate(m.mesh, result.mesh.positions);
+}
+
 // Solves for `scale`, correcting the protective box's target per axis until
 // the model's own extent is `scale` times its original one: the important
 // parts do not stretch, so the box must stretch more (or less) than the model.
-Resizing_result Model_resizer::Impl::solve_to_extent(const Resizing_solver& solver,
-                                                     const Vec3& scale) const {
+// A correction that folds leaves `last_valid`: a region grown on request
+// pushes the rest of the model out, and squeezing the box back folded the
+// barbell's free space (its left sphere grown by 1.1); if every retry folds
+// too, that solve is the result, its extent met as closely as it could be.
+Resizing_result Model_resizer::Impl::solve_to_extent(
+    const Resizing_solver& solver, const Vec3& scale,
+    std::optional<Resizing_result>& last_valid) const {
   Resizing_result r;
   Vec3 box_scale = scale, previous_scale{}, previous_extent{};
   double solve_seconds = 0;
+  const std::vector<Region_motion> motions = region_motions(scale);
+  const Axis_box rest_extent = extent_box(points);
   for (int it = 0; it < options.extent_iterations; ++it) {
-    r.mesh = solver.solve(box_scale, {});
+    r.mesh = solver.solve(box_scale, motions);
     solve_seconds += r.mesh.solve_seconds;
     r.mesh.solve_seconds = solve_seconds;  // all the solves this target took
     const auto t0 = std::chrono::steady_clock::now();
@@ -421,27 +799,28 @@ Resizing_result Model_resizer::Impl::solve_to_extent(const Resizing_solver& solv
     r.interpolate_seconds = seconds_since(t0);
     ++r.solves;
     r.box_scale = box_scale;
-    const Axis_box got = bounding_box(r.points);
+    const Axis_box got = extent_box(r.points);
     bool converged = true;
     Vec3 next = box_scale;
     for (int a = 0; a < 3; ++a) {
-      const double wanted = scale[a] * model_box.extent(a);
-      if (!(model_box.extent(a) > 0) ||
+      const double wanted = scale[a] * rest_extent.extent(a);
+      if (!(rest_extent.extent(a) > 0) ||
           std::abs(got.extent(a) - wanted) <= options.extent_tolerance * wanted)
         continue;
       converged = false;
       // secant on the model's extent as a function of the box scale; the first
       // step assumes they change alike
-      double slope = model_box.extent(a);
+      double slope = rest_extent.extent(a);
       if (it > 0 && box_scale[a] != previous_scale[a])
         slope = (got.extent(a) - previous_extent[a]) / (box_scale[a] - previous_scale[a]);
-      if (!(slope > 0.05 * model_box.extent(a))) slope = model_box.extent(a);
+      if (!(slope > 0.05 * rest_extent.extent(a))) slope = rest_extent.extent(a);
       next[a] = std::max(box_scale[a] + (wanted - got.extent(a)) / slope, 0.05 * scale[a]);
     }
-    if (converged || r.mesh.inverted_tets > 0) break;
+    if (converged || r.mesh.inverted_tets > 0 || it + 1 == options.extent_iterations) break;
     for (int a = 0; a < 3; ++a) previous_extent[a] = got.extent(a);
     previous_scale = box_scale;
     box_scale = next;
+    last_valid = std::move(r);  // its vectors are replaced by the next solve
   }
   return r;
 }
@@ -450,19 +829,36 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
   validate_scale(scale);
   const Impl& m = *m_impl;
   m.log("solve");
-  Resizing_result result = m.solve_to_extent(*m.solver, scale);
+  std::optional<Resizing_result> fallback;
+  Resizing_result result = m.solve_to_extent(*m.solver, scale, fallback);
   result.contrast = m.options.contrast;
+  if (fallback) fallback->contrast = m.options.contrast;
   for (int attempt = 1; result.mesh.inverted_tets > 0 && attempt <= m.options.retries; ++attempt) {
     const double contrast = m.retry_contrast(attempt);
     m.log("retry " + std::to_string(attempt) + ": " + std::to_string(result.mesh.inverted_tets) +
           " inverted tetrahedra; more smoothing and steps, contrast " + std::to_string(contrast));
     const int solves = result.solves;
     const double seconds = result.mesh.solve_seconds;
-    result = m.solve_to_extent(*m.make_solver(m.retry_options(attempt), contrast), scale);
+    std::optional<Resizing_result> attempt_fallback;
+    result = m.solve_to_extent(*m.make_solver(m.retry_options(attempt), contrast), scale,
+                               attempt_fallback);
     result.solves += solves;
     result.mesh.solve_seconds += seconds;
     result.retries_used = attempt;
     result.contrast = contrast;
+    if (!fallback && attempt_fallback) {
+      fallback = std::move(attempt_fallback);
+      fallback->retries_used = attempt;
+      fallback->contrast = contrast;
+    }
+  }
+  if (result.mesh.inverted_tets > 0 && fallback) {
+    // fold-free, its extent as close as it got (bench/RESULTS.md: a region
+    // grown on request pushes the rest of the model out)
+    m.log("the extent correction folds: the last fold-free solve is the result");
+    fallback->solves = result.solves;
+    fallback->mesh.solve_seconds = result.mesh.solve_seconds;
+    return *fallback;
   }
   if (result.mesh.inverted_tets > 0)
     throw Resizing_failure("no fold-free result: " + std::to_string(result.mesh.inverted_tets) +

@@ -13,6 +13,7 @@ namespace CGAL {
 namespace Content_aware_resizing_3 {
 namespace {
 using internal::vec;
+using internal::mat;
 }  // namespace
 
 std::vector<Vec3> naive_scaling(const std::vector<Vec3>& points, const Vec3& scale) {
@@ -103,6 +104,29 @@ double part_shape_error(const std::vector<Vec3>& before, const std::vector<Vec3>
   const Eigen::Matrix3Xd fitted = (T.topLeftCorner<3, 3>() * src).colwise() + T.topRightCorner<3, 1>();
   const double rms = std::sqrt((fitted - dst).colwise().squaredNorm().mean());
   return rms / (bounding_box(region).diagonal() * scale);
+}
+
+Region_target_error region_target_error(const std::vector<Vec3>& before,
+                                        const std::vector<Vec3>& after,
+                                        const Region_target& target, const Vec3& scale) {
+  const Region_motion wanted = region_motion(target, before, bounding_box(before), scale);
+  const std::size_t n = target.points.size();
+  Eigen::Matrix3Xd src(3, Eigen::Index(n)), dst(3, Eigen::Index(n));
+  for (std::size_t k = 0; k < n; ++k) {
+    src.col(Eigen::Index(k)) = vec(before[target.points[k]]);
+    dst.col(Eigen::Index(k)) = vec(after[target.points[k]]);
+  }
+  const Eigen::Matrix4d T = Eigen::umeyama(src, dst, true);
+  const double fitted_scale = std::cbrt(T.topLeftCorner<3, 3>().determinant());
+  const Eigen::Matrix3d turn = T.topLeftCorner<3, 3>() / fitted_scale;
+  Region_target_error e;
+  e.centroid = (dst.rowwise().mean() - vec(wanted.destination)).norm() /
+               bounding_box(before).diagonal();
+  e.angle_deg = Eigen::AngleAxisd(turn * mat(target.rotation).transpose()).angle() * 180 /
+                std::acos(-1.0);
+  e.scale = std::abs(fitted_scale / target.scale - 1);
+  e.shape = part_shape_error(before, after, target.points);
+  return e;
 }
 
 double symmetry_residual(const std::vector<Vec3>& after,

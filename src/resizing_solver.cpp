@@ -5,14 +5,15 @@
 // mesh vertices:
 //   sum_t a_t |grad_t x - S_t[c,:]|^2                         (content)
 // + smoothness * sum_{t~t'} u_tt' |grad_t x - grad_t' x|^2    (paper's F_R)
-// + sum_k w_k (B_k x - value_k)^2                             (soft constraints)
+// + sum_r w_r sum_i (B_i x - d_rc - M_r[c,:] (p_i - c_r))^2  (user regions)
 // + sum_r w_r sum_pairs (L_r[c,c] B_p x - B_q x + a_rc - value_pc)^2   (symmetry)
 // with x fixed on the box faces normal to c, free on the others (sliding).
 // S_t, the closest similarity to the current gradient, comes from the local
 // step, and so does the part of each symmetry's linear map L_r that mixes
 // the coordinates (value_pc); L_r[c,c] is the rest map's, and the affine
-// part a_rc an extra unknown. So the matrix is fixed and every global step
-// is back-substitution.
+// part a_rc an extra unknown. A user region's motion (d_r, M_r) is given at
+// solve time, and M_r is the content target of its tetrahedra. So the
+// matrix is fixed and every global step is back-substitution.
 #include <CGAL/Content_aware_resizing_3/internal/eigen_conversions.h>
 #include <CGAL/Content_aware_resizing_3/mean_value_coordinates_3.h>
 #include <CGAL/Content_aware_resizing_3/resizing_solver.h>
@@ -180,8 +181,33 @@ struct Resizing_solver::Impl {
   Solver_options options;
   std::vector<Tet_gradients> gradients;
   std::vector<double> content_weight;  // a_t = weight x volume (zero in paper mode)
-  std::vector<Point_constraint> constraints;
-  double constraint_scale = 1;  // turns relative constraint weights into absolute ones
+  double constraint_scale = 1;  // turns relative symmetry weights into absolute ones
+
+  std::vector<Region_constraint> regions;
+  std::vector<Eigen::Vector3d> region_centroid;  // of each region's points at rest
+  std::vector<double> region_point_weight;       // absolute, per point
+  std::vector<std::int64_t> tet_region;          // the region fixing a tet's target, or -1
+  void prepare_regions();
+  /// the motions at the fraction f of the way from rest: the destination
+  /// linearly, the rotation by its angle, the stretch linearly
+  std::vector<Region_motion> ramped(const std::vector<Region_motion>& motions, double f) const;
+  /// the regions' linear parts as the content targets of their tetrahedra
+  void set_region_targets(const std::vector<Region_motion>& motions,
+                          std::vector<Eigen::Matrix3d>& targets) const {
+    for (std::size_t t = 0; t < tet_region.size(); ++t)
+      if (tet_region[t] >= 0) targets[t] = internal::mat(motions[std::size_t(tet_region[t])].linear);
+  }
+  /// the right-hand side on axis c of region r's point rows
+  void add_region_rhs(int c, std::size_t r, const Region_motion& motion,
+                      Eigen::VectorXd& full) const {
+    const Eigen::Vector3d M_c = internal::mat(motion.linear).row(c).transpose();
+    for (const Embedded_point& e : regions[r].points) {
+      const double target =
+          motion.destination[c] + M_c.dot(embedded_position(e, mesh.points) - region_centroid[r]);
+      for (int i = 0; i < 4; ++i)
+        full(Eigen::Index(e.vertices[i])) += region_point_weight[r] * e.weights[i] * target;
+    }
+  }
   double factor_seconds = 0;
 
   // per relation and pair, a value for the row of each axis
@@ -274,23 +300,30 @@ struct Resizing_solver::Impl {
       values(Eigen::Index(f)) = mesh.on_min_face(fixed[f], c) ? box.min[c] : box.max[c];
     return values;
   }
-  // The first global step has uniform targets s0 I, so its solution is
-  // s0 * by_uniform_scale + by_box_centre + box_scale * by_box_scale per
-  // coordinate (the last with the rest asymmetry of diagonal symmetries,
-  // which scales with the box): precomputed once, it makes that step three
-  // axpys.
+  // The first global step has uniform targets s0 I (outside the regions),
+  // so its solution is s0 * by_uniform_scale + by_box_centre + box_scale *
+  // by_box_scale per coordinate (the last with the rest asymmetry of
+  // diagonal symmetries, which scales with the box), plus, per region,
+  // d_c * by_destination + M[c,:] . by_linear: precomputed once, it makes
+  // that step a few axpys.
+  struct Region_basis {
+    Eigen::VectorXd by_destination;
+    std::array<Eigen::VectorXd, 3> by_linear;
+  };
   struct First_step_basis {
     Eigen::VectorXd by_uniform_scale, by_box_centre, by_box_scale;
+    std::vector<Region_basis> regions;
   };
   std::array<First_step_basis, 3> first_step;
 
   void precompute_first_step();
-  void first_global_step(const Vec3& scale, double uniform_scale, std::vector<Vec3>& x) const;
+  void first_global_step(const Vec3& scale, double uniform_scale,
+                         const std::vector<Region_motion>& motions, std::vector<Vec3>& x) const;
 
   void build(const std::vector<double>& importance, double contrast,
              const std::vector<Symmetry_constraint>& symmetry_input);
   Eigen::VectorXd content_rhs(int c, const std::vector<Eigen::Matrix3d>& targets) const;
-  void global_step(const Vec3& scale, const std::vector<double>& values,
+  void global_step(const Vec3& scale, const std::vector<Region_motion>& motions,
                    const std::vector<Eigen::Matrix3d>& targets, const Symmetry_values& symmetry,
                    std::vector<Vec3>& x) const;
 };
@@ -333,6 +366,14 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
     std::fill(content_weight.begin(), content_weight.end(), 0.0);
   }
   add_jacobian_smoothness(shared_entries, mesh, gradients, tet_weight, options.smoothness);
+  prepare_regions();
+  std::vector<std::pair<std::size_t, double>> row;
+  for (std::size_t r = 0; r < regions.size(); ++r)
+    for (const Embedded_point& e : regions[r].points) {
+      row.clear();
+      for (int i = 0; i < 4; ++i) row.emplace_back(e.vertices[i], e.weights[i]);
+      add_squared_row(shared_entries, row, region_point_weight[r]);
+    }
   Sparse shared(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   shared.setFromTriplets(shared_entries.begin(), shared_entries.end());
   Triplets().swap(shared_entries);
@@ -354,12 +395,6 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
       }
     }
     Triplets entries;
-    for (const Point_constraint& k : constraints)
-      if (k.axis == c) {
-        std::vector<std::pair<std::size_t, double>> row;
-        for (int i = 0; i < 4; ++i) row.emplace_back(k.vertices[i], k.weights[i]);
-        add_squared_row(entries, row, k.weight * constraint_scale);
-      }
     for_each_symmetry_row(c, [&](std::size_t, std::size_t, const auto& row, double w) {
       add_squared_row(entries, row, w);
     });
@@ -386,6 +421,38 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
       throw Resizing_failure("the resizing system could not be factorised (not positive definite)");
   }
   if (options.energy == Energy::similarity) precompute_first_step();
+}
+
+void Resizing_solver::Impl::prepare_regions() {
+  tet_region.assign(mesh.tets.size(), -1);
+  const double box_volume = mesh.box.extent(0) * mesh.box.extent(1) * mesh.box.extent(2);
+  for (std::size_t r = 0; r < regions.size(); ++r) {
+    const Region_constraint& k = regions[r];
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (const Embedded_point& e : k.points) centroid += embedded_position(e, mesh.points);
+    region_centroid.push_back(centroid / double(k.points.size()));
+    region_point_weight.push_back(k.weight * box_volume /
+                                  (std::pow(mesh.box.diagonal(), 2) * double(k.points.size())));
+    for (std::size_t t : k.tets) tet_region[t] = std::int64_t(r);
+  }
+}
+
+std::vector<Region_motion> Resizing_solver::Impl::ramped(const std::vector<Region_motion>& motions,
+                                                         double f) const {
+  std::vector<Region_motion> out = motions;
+  for (std::size_t r = 0; r < motions.size(); ++r) {
+    // M = R S, R a rotation and S symmetric (the polar decomposition)
+    const Eigen::Matrix3d M = internal::mat(motions[r].linear);
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Eigen::Matrix3d R = svd.matrixU() * svd.matrixV().transpose();
+    const Eigen::Matrix3d S = R.transpose() * M;
+    const Eigen::AngleAxisd turn(R);
+    const Eigen::Matrix3d R_f = Eigen::AngleAxisd(f * turn.angle(), turn.axis()).toRotationMatrix();
+    out[r].linear = to_mat3(R_f * (Eigen::Matrix3d::Identity() + f * (S - Eigen::Matrix3d::Identity())));
+    out[r].destination =
+        to_vec3(region_centroid[r] + f * (vec(motions[r].destination) - region_centroid[r]));
+  }
+  return out;
 }
 
 void Resizing_solver::Impl::prepare_symmetries(const std::vector<Symmetry_constraint>& input) {
@@ -468,6 +535,15 @@ Resizing_solver::Impl::Symmetry_values Resizing_solver::Impl::symmetry_values(
   for (std::size_t r = 0; r < symmetries.size(); ++r) {
     const Symmetry_data& d = symmetries[r];
     const auto& pairs = d.constraint.pairs;
+    if (d.rest_linear.isDiagonal(1e-12)) {
+      // An axis-aligned resizing keeps a diagonal map diagonal: its rows are
+      // exact as they stand and need no fit, which would only pick up the
+      // local rotations of the iterate (a turned part tilted the car body's
+      // partial symmetries and folded it; bench/RESULTS.md).
+      values[r] = rest_asymmetry[r];
+      for (Eigen::Vector3d& v : values[r]) v = v.cwiseProduct(vec(scale));
+      continue;
+    }
     const Symmetry_relation fitted = fitted_relation(d, x, positions);
     Eigen::Matrix3d mixing = linear_part(fitted);
     mixing -= Eigen::Matrix3d(d.rest_linear.diagonal().asDiagonal());
@@ -486,7 +562,10 @@ Resizing_solver::Impl::Symmetry_values Resizing_solver::Impl::symmetry_values(
 }
 
 void Resizing_solver::Impl::precompute_first_step() {
-  const std::vector<Eigen::Matrix3d> identity(mesh.tets.size(), Eigen::Matrix3d::Identity());
+  // uniform targets outside the regions, each region's linear part inside
+  std::vector<Eigen::Matrix3d> identity(mesh.tets.size(), Eigen::Matrix3d::Identity());
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    if (tet_region[t] >= 0) identity[t].setZero();
   for (int c = 0; c < 3; ++c) {
     const Axis_system& s = axis[c];
     // fixed values are centre + box_scale * (face coordinate - centre)
@@ -499,20 +578,46 @@ void Resizing_solver::Impl::precompute_first_step() {
     add_symmetry_rhs(c, rest_asymmetry, asymmetry);
     first_step[c].by_box_scale =
         s.factor->solve(Eigen::VectorXd(s.free_part(asymmetry) - s.free_fixed * offset));
+    // a region's rows are linear in its destination and in row c of its
+    // linear part: one solve for each of the four
+    for (std::size_t r = 0; r < regions.size(); ++r) {
+      Region_basis b;
+      for (int j = -1; j < 3; ++j) {
+        Region_motion unit{Mat3{}, {0, 0, 0}};
+        if (j < 0) unit.destination[c] = 1;
+        else unit.linear[c][j] = 1;
+        Eigen::VectorXd rhs = Eigen::VectorXd::Zero(Eigen::Index(s.unknowns));
+        add_region_rhs(c, r, unit, rhs);
+        if (j >= 0)  // the content term of the region's tetrahedra, target row e_j
+          for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+            if (tet_region[t] == std::int64_t(r))
+              for (int k = 0; k < 4; ++k)
+                rhs(Eigen::Index(mesh.tets[t][k])) += content_weight[t] * gradients[t].grad[k](j);
+        Eigen::VectorXd solution = s.factor->solve(Eigen::VectorXd(s.free_part(rhs)));
+        if (j < 0) b.by_destination = std::move(solution);
+        else b.by_linear[std::size_t(j)] = std::move(solution);
+      }
+      first_step[c].regions.push_back(std::move(b));
+    }
   }
 }
 
 void Resizing_solver::Impl::first_global_step(const Vec3& scale, double uniform_scale,
+                                              const std::vector<Region_motion>& motions,
                                               std::vector<Vec3>& x) const {
   for (int c = 0; c < 3; ++c) {
     const Axis_system& s = axis[c];
     const First_step_basis& b = first_step[c];
-    for (std::size_t i = 0; i < s.free_unknowns.size(); ++i) {
-      if (s.free_unknowns[i] >= x.size()) continue;  // a symmetry's affine part
-      const Eigen::Index k = Eigen::Index(i);
-      x[s.free_unknowns[i]][c] =
-          uniform_scale * b.by_uniform_scale(k) + b.by_box_centre(k) + scale[c] * b.by_box_scale(k);
+    Eigen::VectorXd solution =
+        uniform_scale * b.by_uniform_scale + b.by_box_centre + scale[c] * b.by_box_scale;
+    for (std::size_t r = 0; r < regions.size(); ++r) {
+      solution += motions[r].destination[c] * b.regions[r].by_destination;
+      for (int j = 0; j < 3; ++j)
+        solution += motions[r].linear[c][j] * b.regions[r].by_linear[std::size_t(j)];
     }
+    for (std::size_t i = 0; i < s.free_unknowns.size(); ++i)
+      if (s.free_unknowns[i] < x.size())  // not a symmetry's affine part
+        x[s.free_unknowns[i]][c] = solution(Eigen::Index(i));
     const Eigen::VectorXd fixed = face_values(c, mesh.box.scaled(scale));
     for (std::size_t f = 0; f < s.fixed_vertices.size(); ++f)
       x[s.fixed_vertices[f]][c] = fixed(Eigen::Index(f));
@@ -531,7 +636,7 @@ Eigen::VectorXd Resizing_solver::Impl::content_rhs(
   return r;
 }
 
-void Resizing_solver::Impl::global_step(const Vec3& scale, const std::vector<double>& values,
+void Resizing_solver::Impl::global_step(const Vec3& scale, const std::vector<Region_motion>& motions,
                                         const std::vector<Eigen::Matrix3d>& targets,
                                         const Symmetry_values& symmetry,
                                         std::vector<Vec3>& x) const {
@@ -539,11 +644,7 @@ void Resizing_solver::Impl::global_step(const Vec3& scale, const std::vector<dou
   for (int c = 0; c < 3; ++c) {
     const Axis_system& s = axis[c];
     Eigen::VectorXd full = content_rhs(c, targets);
-    for (std::size_t k = 0; k < constraints.size(); ++k)
-      if (constraints[k].axis == c)
-        for (int i = 0; i < 4; ++i)
-          full(Eigen::Index(constraints[k].vertices[i])) +=
-              constraints[k].weight * constraint_scale * constraints[k].weights[i] * values[k];
+    for (std::size_t r = 0; r < regions.size(); ++r) add_region_rhs(c, r, motions[r], full);
     if (!symmetry.empty()) add_symmetry_rhs(c, symmetry, full);
     const Eigen::VectorXd fixed = face_values(c, target_box);
     const Eigen::VectorXd rhs = s.free_part(full) - s.free_fixed * fixed;
@@ -556,7 +657,7 @@ void Resizing_solver::Impl::global_step(const Vec3& scale, const std::vector<dou
 }
 
 Resizing_solver::Resizing_solver(const Protective_mesh& mesh, const std::vector<double>& importance,
-                                 double contrast, std::vector<Point_constraint> constraints,
+                                 double contrast, std::vector<Region_constraint> regions,
                                  const Solver_options& options,
                                  std::vector<Symmetry_constraint> symmetries)
     : m_impl(std::make_unique<Impl>()) {
@@ -567,7 +668,14 @@ Resizing_solver::Resizing_solver(const Protective_mesh& mesh, const std::vector<
     throw Input_error("steps and iterations must be at least 1");
   m_impl->mesh = mesh;
   m_impl->options = options;
-  m_impl->constraints = std::move(constraints);
+  for (const Region_constraint& k : regions) {
+    if (k.points.empty()) throw Input_error("a region constraint has no points");
+    if (!(k.weight > 0) || !std::isfinite(k.weight))
+      throw Input_error("region weights must be finite and positive");
+    for (std::size_t t : k.tets)
+      if (t >= mesh.tets.size()) throw std::invalid_argument("Resizing_solver: no such tetrahedron");
+  }
+  m_impl->regions = std::move(regions);
   for (const Symmetry_constraint& k : symmetries)
     if (!(k.weight >= 0) || !std::isfinite(k.weight))
       throw Input_error("symmetry weights must be finite and non-negative");
@@ -577,6 +685,13 @@ Resizing_solver::Resizing_solver(const Protective_mesh& mesh, const std::vector<
 Resizing_solver::~Resizing_solver() = default;
 Resizing_solver::Resizing_solver(Resizing_solver&&) noexcept = default;
 Resizing_solver& Resizing_solver::operator=(Resizing_solver&&) noexcept = default;
+
+void Resizing_solver::set_schedule(int steps, int iterations, bool rotations) {
+  if (steps < 1 || iterations < 1) throw Input_error("steps and iterations must be at least 1");
+  m_impl->options.steps = steps;
+  m_impl->options.iterations = iterations;
+  m_impl->options.rotations = rotations;
+}
 
 double Resizing_solver::factor_seconds() const { return m_impl->factor_seconds; }
 
@@ -589,10 +704,10 @@ const char* Resizing_solver::factorization_name() {
 }
 
 Solve_result Resizing_solver::solve(const Vec3& scale,
-                                    const std::vector<double>& constraint_values) const {
+                                    const std::vector<Region_motion>& motions) const {
   const Impl& m = *m_impl;
-  if (constraint_values.size() != m.constraints.size())
-    throw std::invalid_argument("Resizing_solver::solve: one value per constraint expected");
+  if (motions.size() != m.regions.size())
+    throw std::invalid_argument("Resizing_solver::solve: one motion per region expected");
   const auto t0 = std::chrono::steady_clock::now();
   Solve_result result;
   std::vector<Vec3>& x = result.positions;
@@ -600,50 +715,40 @@ Solve_result Resizing_solver::solve(const Vec3& scale,
   const double smallest_scale = 1e-2 * std::min({scale[0], scale[1], scale[2]});
 
   if (m.options.energy == Energy::paper) {
-    m.global_step(scale, constraint_values, {}, m.scaled_rest_asymmetry(scale), x);
+    m.global_step(scale, motions, {}, m.scaled_rest_asymmetry(scale), x);
   } else {
     std::vector<Eigen::Matrix3d> targets(m.mesh.tets.size());
     for (int step = 1; step <= m.options.steps; ++step) {
       const double f = double(step) / m.options.steps;
       const Vec3 s{1 + f * (scale[0] - 1), 1 + f * (scale[1] - 1), 1 + f * (scale[2] - 1)};
-      std::vector<double> values(constraint_values.size());
-      for (std::size_t k = 0; k < values.size(); ++k) {
-        // constraint values ramp from their rest value with the box
-        const auto& c = m.constraints[k];
-        double rest = 0;
-        for (int i = 0; i < 4; ++i) rest += c.weights[i] * m.mesh.points[c.vertices[i]][c.axis];
-        values[k] = rest + f * (constraint_values[k] - rest);
-      }
+      const std::vector<Region_motion> step_motions = m.ramped(motions, f);
       for (int it = 0; it < m.options.iterations; ++it) {
         if (step == 1 && it == 0) {
           // First guess: every tetrahedron scaled uniformly by the smallest
           // factor, the largest similarity that fits the target in every axis
-          // (exact for a uniform target).
+          // (exact for a uniform target), the regions' by their motions.
           const double s0 = std::min({s[0], s[1], s[2]});
-          if (m.constraints.empty() && m.symmetries_are_diagonal()) {
-            m.first_global_step(s, s0, x);
+          if (m.symmetries_are_diagonal()) {
+            m.first_global_step(s, s0, step_motions, x);
             continue;
           }
           std::fill(targets.begin(), targets.end(), s0 * Eigen::Matrix3d::Identity());
+          m.set_region_targets(step_motions, targets);
           // symmetries that mix coordinates are first fitted to the naive
           // scaling; the others keep their rest maps and asymmetry
-          Impl::Symmetry_values symmetry = m.scaled_rest_asymmetry(s);
-          if (!m.symmetries_are_diagonal()) {
-            const Axis_box box = m.mesh.box.scaled(s);
-            std::vector<Vec3> naive = x;
-            for (Vec3& p : naive)
-              for (int c = 0; c < 3; ++c)
-                p[c] = box.center(c) + s[c] * (p[c] - m.mesh.box.center(c));
-            symmetry = m.symmetry_values(naive, s);
-          }
-          m.global_step(s, values, targets, symmetry, x);
+          const Axis_box box = m.mesh.box.scaled(s);
+          std::vector<Vec3> naive = x;
+          for (Vec3& p : naive)
+            for (int c = 0; c < 3; ++c) p[c] = box.center(c) + s[c] * (p[c] - m.mesh.box.center(c));
+          m.global_step(s, step_motions, targets, m.symmetry_values(naive, s), x);
           continue;
         }
         tbb::parallel_for(std::size_t(0), m.mesh.tets.size(), [&](std::size_t t) {
           targets[t] = closest_similarity(deformation_gradient(m.gradients[t], m.mesh.tets[t], x),
                                           m.options.rotations, smallest_scale);
         });
-        m.global_step(s, values, targets, m.symmetry_values(x, s), x);
+        m.set_region_targets(step_motions, targets);
+        m.global_step(s, step_motions, targets, m.symmetry_values(x, s), x);
       }
     }
   }

@@ -174,38 +174,6 @@ TEST_F(Barbell, ThePaperEnergyIsExactlyTheNaiveScaling) {
   EXPECT_LE(worst, 1e-8 * mesh.box.diagonal());
 }
 
-TEST_F(Barbell, SoftPointConstraintsLandWhereAsked) {
-  // lift the right sphere by 2% of the diagonal (a translated region) while resizing
-  const CAR::Protective_mesh& mesh = resizer->protective_mesh();
-  const CAR::Embedding& e = resizer->embedding();
-  const double d = resizer->model_box().diagonal();
-  const double centre_x = mesh.box.center(0) + 1.5 * (1.0 - mesh.box.center(0));
-  std::vector<CAR::Point_constraint> constraints;
-  std::vector<double> values;
-  std::vector<std::size_t> sphere;
-  for (std::size_t i = 0; i < scene->soup.points.size(); ++i) {
-    const CAR::Vec3& p = scene->soup.points[i];
-    if ((*importance)[i] == 0 || p[0] < 0) continue;
-    sphere.push_back(i);
-    const CAR::Vec3 wanted{p[0] - 1.0 + centre_x, p[1], p[2] + 0.02 * d};
-    for (int a = 0; a < 3; ++a) {
-      constraints.push_back({mesh.tets[e.tet[i]], e.weights[i], a, 1.0});
-      values.push_back(wanted[a]);
-    }
-  }
-  const CAR::Resizing_solver solver(mesh, resizer->mesh_importance(), 1000, constraints,
-                                    CAR::Solver_options());
-  const auto r = solver.solve({1.5, 1, 1}, values);
-  EXPECT_EQ(r.inverted_tets, 0u);
-  const auto moved = e.interpolate(mesh, r.positions);
-  CAR::Vec3 error{0, 0, 0};
-  for (std::size_t k = 0; k < sphere.size(); ++k)
-    for (int a = 0; a < 3; ++a)
-      error[a] += (moved[sphere[k]][a] - values[3 * k + a]) / double(sphere.size());
-  for (int a = 0; a < 3; ++a) EXPECT_NEAR(error[a], 0, 0.01 * d) << "axis " << a;
-  EXPECT_LT(CAR::part_shape_error(scene->soup.points, moved, sphere), 1e-2);
-}
-
 TEST_F(Barbell, RotationAwareLocalGlobalIterationsProtectAsWell) {
   CAR::Solver_options options;
   options.rotations = true;

@@ -363,15 +363,20 @@ TEST(SymmetryTerm, ARelationThatMixesTheAxesNeedsIterations) {
   CAR::find_symmetric_pairs(scene.soup.points, triangles, plane, 0.002, false);
   const auto pairs = CAR::symmetric_surface_pairs(scene.soup.points, triangles, plane);
   const CAR::Vec3 scale{1.5, 1.5, 1};
-  auto residual_of = [&](int iterations, bool symmetric) {
+  auto resizer_with = [&](int iterations, bool symmetric) {
     CAR::Resizing_options options;
     options.protective_mesh.target_tets = 8000;
     options.solver.iterations = iterations;
     if (symmetric) options.symmetries = {plane};
-    const CAR::Model_resizer resizer(scene.soup.points, triangles, importance, options);
-    return CAR::symmetry_residual(resizer.resize(scale).points, triangles, plane, pairs);
+    return CAR::Model_resizer(scene.soup.points, triangles, importance, options);
   };
-  EXPECT_EQ(residual_of(1, true), residual_of(1, false));
+  auto residual_of = [&](int iterations, bool symmetric) {
+    return CAR::symmetry_residual(resizer_with(iterations, symmetric).resize(scale).points,
+                                  triangles, plane, pairs);
+  };
+  // (two resizers of one input can differ: Mesh_3 is not deterministic)
+  EXPECT_EQ(resizer_with(1, true).symmetry_uses(),
+            std::vector<CAR::Symmetry_use>{CAR::Symmetry_use::left_out});
   const double without = residual_of(5, false), with = residual_of(5, true);
   std::cout << "turned barbell 1.5 1.5 1, 5 iterations, residual / diagonal: " << without
             << " without, " << with << " with its plane\n";

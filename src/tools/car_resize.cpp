@@ -7,8 +7,11 @@
 #include <CGAL/Content_aware_resizing_3/model_io.h>
 #include <CGAL/Content_aware_resizing_3/model_resizer.h>
 #include <CGAL/Content_aware_resizing_3/quality.h>
+#include <CGAL/Content_aware_resizing_3/scene_generator.h>
 #include <CGAL/Content_aware_resizing_3/symmetry_detection.h>
 #include <tbb/global_control.h>
+
+#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -223,6 +226,118 @@ std::vector<std::string> report_files(const std::string& dir) {
           (d / "report.json").string()};
 }
 
+// One or more model files read as one scene: their soups concatenated, in
+// order (vertex ids of `ids:` regions count through them), and where each
+// file's points and polygons start.
+struct Scene_files {
+  CAR::Polygon_soup soup;
+  std::vector<std::size_t> first_point{0}, first_polygon{0};
+
+  void add(const CAR::Polygon_soup& part) {
+    CAR::append(soup, part);
+    first_point.push_back(soup.points.size());
+    first_polygon.push_back(soup.polygons.size());
+  }
+  // file k's part of `points`, with its own polygons
+  CAR::Polygon_soup part(std::size_t k, const std::vector<CAR::Vec3>& points) const {
+    CAR::Polygon_soup out;
+    out.points.assign(points.begin() + std::ptrdiff_t(first_point[k]),
+                      points.begin() + std::ptrdiff_t(first_point[k + 1]));
+    for (std::size_t f = first_polygon[k]; f < first_polygon[k + 1]; ++f) {
+      std::vector<std::size_t> polygon = soup.polygons[f];
+      for (std::size_t& v : polygon) v -= first_point[k];
+      out.polygons.push_back(std::move(polygon));
+    }
+    return out;
+  }
+};
+
+// Where each input, then each `--also` mesh, is written: -o itself for one
+// model, or the folder -o under the file's own name. Refuses paths that
+// would overwrite an input or each other.
+std::vector<std::string> output_paths(const CAR::cli::Options& o) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> sources = o.inputs, paths;
+  sources.insert(sources.end(), o.also.begin(), o.also.end());
+  if (!CAR::cli::writes_a_folder(o)) {
+    paths.push_back(o.output);
+  } else {
+    std::error_code ec;
+    if (!fs::is_directory(o.output, ec))
+      throw CAR::Input_error(o.output + ": with several inputs or --also, -o must be an existing folder");
+    for (const std::string& source : sources)
+      paths.push_back((fs::path(o.output) / fs::path(source).filename()).string());
+  }
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    if (!CAR::is_supported_model_path(paths[i]))
+      throw CAR::Input_error(paths[i] + ": unknown output format (use .off, .obj, .ply or .stl)");
+    std::error_code ec;
+    const fs::path out(paths[i]);
+    if (out.has_parent_path() && !fs::is_directory(out.parent_path(), ec))
+      throw CAR::Input_error(paths[i] + ": output folder does not exist");
+    for (const std::string& source : sources)
+      if (same_file(source, paths[i]))
+        throw CAR::Input_error(paths[i] + ": the output would overwrite the input");
+    for (std::size_t j = 0; j < i; ++j)
+      if (fs::path(paths[j]).filename() == fs::path(paths[i]).filename())
+        throw CAR::Input_error(paths[i] + ": two inputs have this name; the outputs would collide");
+  }
+  return paths;
+}
+
+// Writes every file or none: each goes to a temporary beside its target
+// first, and only when all are complete are they renamed over the targets.
+void write_models(const std::vector<std::string>& paths,
+                  const std::vector<CAR::Polygon_soup>& soups) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> temporaries;
+  auto remove_temporaries = [&] {
+    std::error_code ec;
+    for (const std::string& t : temporaries) fs::remove(t, ec);
+  };
+  try {
+    for (std::size_t k = 0; k < paths.size(); ++k) {
+      const fs::path target(paths[k]);
+      temporaries.push_back((target.parent_path() / (".tmp-part-" + std::to_string(::getpid()) +
+                                                      "-" + target.filename().string()))
+                                .string());
+      CAR::write_model(temporaries.back(), soups[k]);
+    }
+  } catch (...) {
+    remove_temporaries();
+    throw;
+  }
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    std::error_code ec;
+    fs::rename(temporaries[k], paths[k], ec);
+    if (ec) {
+      temporaries.erase(temporaries.begin(), temporaries.begin() + std::ptrdiff_t(k));
+      remove_temporaries();
+      throw CAR::Input_error(paths[k] + ": cannot be written (" + ec.message() + ")");
+    }
+  }
+}
+
+// The region targets of resizing step `step`, their regions selected.
+std::vector<CAR::Region_target> step_targets(const CAR::cli::Options& o, std::size_t step,
+                                             const std::vector<std::vector<std::size_t>>& regions) {
+  std::vector<CAR::Region_target> targets;
+  for (std::size_t k = 0; k < o.region_targets.size(); ++k)
+    if (o.region_targets[k].step == step) {
+      targets.push_back(o.region_targets[k].target);
+      targets.back().points = regions[k];
+    }
+  return targets;
+}
+
+// What one resizing step did, for the report.
+struct Step_record {
+  CAR::Vec3 scale;
+  CAR::Resizing_result result;
+  double factor_seconds = 0;
+  CAR::cli::Json targets = CAR::cli::Json::array();
+};
+
 int run(const CAR::cli::Options& o) {
   const auto start = Clock::now();
   auto log = [&](const std::string& stage) {
@@ -234,31 +349,38 @@ int run(const CAR::cli::Options& o) {
                                                     std::size_t(o.threads));
   if (!o.report_dir.empty())
     for (const std::string& file : report_files(o.report_dir))
-      if (same_file(o.input, file))
-        throw CAR::Input_error(file + ": the report would overwrite the input");
-  if (!o.analyze) {
-    if (same_file(o.input, o.output))
-      throw CAR::Input_error(o.output + ": the output would overwrite the input");
-    if (!CAR::is_supported_model_path(o.output))
-      throw CAR::Input_error(o.output + ": unknown output format (use .off, .obj, .ply or .stl)");
-    std::error_code ec;
-    const std::filesystem::path out(o.output);
-    if (out.has_parent_path() && !std::filesystem::is_directory(out.parent_path(), ec))
-      throw CAR::Input_error(o.output + ": output folder does not exist");
-  }
+      for (const std::string& input : o.inputs)
+        if (same_file(input, file))
+          throw CAR::Input_error(file + ": the report would overwrite the input");
+  const std::vector<std::string> outputs = o.analyze ? std::vector<std::string>{} : output_paths(o);
 
-  log("reading " + o.input);
   auto t0 = Clock::now();
-  const CAR::Polygon_soup soup = CAR::read_model(o.input);
+  Scene_files scene;
+  for (const std::string& input : o.inputs) {
+    log("reading " + input);
+    scene.add(CAR::read_model(input));
+  }
+  std::vector<CAR::Polygon_soup> carried;
+  for (const std::string& file : o.also) {
+    log("reading " + file);
+    carried.push_back(CAR::read_model(file));
+  }
+  const CAR::Polygon_soup& soup = scene.soup;
   const double read_seconds = seconds_since(t0);
   const auto faces = CAR::triangulate_polygons(soup);
 
   std::size_t components = 0;
   const auto component = CAR::connected_components(soup, &components);
+  // the user's regions are important: the marked ones and the targeted ones
   std::vector<double> user;
-  if (!o.important.empty()) user.assign(soup.points.size(), 0.0);
+  std::vector<std::vector<std::size_t>> target_regions;
+  for (const auto& op : o.region_targets)
+    target_regions.push_back(CAR::cli::select_region(op.region, soup, component, components));
+  if (!o.important.empty() || !target_regions.empty()) user.assign(soup.points.size(), 0.0);
   for (const auto& spec : o.important)
     for (std::size_t v : CAR::cli::select_region(spec, soup, component, components)) user[v] = 1;
+  for (const auto& region : target_regions)
+    for (std::size_t v : region) user[v] = 1;
   if (o.importance.source != CAR::Importance_source::user) log("analysing importance");
   const std::optional<CAR::Vec3> analysis_scale =
       o.have_scale ? std::optional<CAR::Vec3>(o.scale) : std::nullopt;
@@ -274,9 +396,15 @@ int run(const CAR::cli::Options& o) {
   using CAR::cli::Json;
   Json report = Json::object();
   if (!o.report_dir.empty()) {
-    report.set("input", Json::object()
-                            .set("file", o.input)
-                            .set("vertices", soup.points.size())
+    Json input = Json::object();
+    if (o.inputs.size() == 1) {
+      input.set("file", o.inputs[0]);
+    } else {
+      Json files = Json::array();
+      for (const std::string& f : o.inputs) files.push(Json(f));
+      input.set("files", files);
+    }
+    report.set("input", input.set("vertices", soup.points.size())
                             .set("faces", soup.polygons.size())
                             .set("components", components));
     if (o.have_scale) report.set("scale", o.scale);
@@ -312,23 +440,71 @@ int run(const CAR::cli::Options& o) {
   CAR::Resizing_options options = o.resizing;
   options.log = log;
   options.symmetries = symmetries;
-  const CAR::Model_resizer resizer(soup.points, faces.triangles, importance.importance, options);
-  const CAR::Resizing_result result = resizer.resize(o.scale);
+  CAR::Model_resizer resizer(soup.points, faces.triangles, importance.importance, options);
+  // what the report tells of the protective mesh, as built for the input
+  const CAR::Protective_mesh& pm = resizer.protective_mesh();
+  Json mesh_report = Json::object()
+                         .set("vertices", pm.points.size())
+                         .set("tets", pm.tets.size())
+                         .set("min_dihedral_deg", pm.min_dihedral_deg)
+                         .set("margin", options.protective_mesh.margin);
+  Json mirrored = Json::array();
+  for (int a = 0; a < 3; ++a)
+    if (!pm.mirror_vertex[a].empty()) mirrored.push(Json(std::string(1, "xyz"[a])));
+  const CAR::Preparation_timings preparation = resizer.timings();
+  const std::vector<CAR::Symmetry_use> symmetry_uses = resizer.symmetry_uses();
+  const CAR::Axis_box model_box = resizer.model_box();
 
-  CAR::Polygon_soup output{result.points, soup.polygons};
-  log("writing " + o.output);
+  // Each step resizes the previous result: the resizer of step k > 0
+  // continues the previous one (its deformed protective mesh, embedding and
+  // relations), with the importance for its own stretch.
+  std::vector<CAR::Vec3> scales{o.scale};
+  scales.insert(scales.end(), o.then.begin(), o.then.end());
+  std::vector<Step_record> steps;
+  std::vector<CAR::Vec3> points = soup.points;
+  for (std::size_t k = 0; k < scales.size(); ++k) {
+    if (k > 0) {
+      log("step " + std::to_string(k + 1) + " of " + std::to_string(scales.size()));
+      const auto step_importance = CAR::compute_model_importance(
+          points, faces.triangles, scales[k], user, o.importance);
+      resizer = resizer.continued(steps.back().result, step_importance.importance);
+    }
+    const std::vector<CAR::Region_target> targets = step_targets(o, k, target_regions);
+    if (!targets.empty()) resizer.set_region_targets(targets);
+    Step_record step{scales[k], resizer.resize(scales[k]), resizer.timings().factor, Json::array()};
+    std::size_t index = 0;
+    for (std::size_t r = 0; r < o.region_targets.size(); ++r) {
+      if (o.region_targets[r].step != k) continue;
+      const auto e = CAR::region_target_error(points, step.result.points, targets[index++], scales[k]);
+      step.targets.push(Json::object()
+                            .set("option", o.region_targets[r].region.flag)
+                            .set("region", o.region_targets[r].region.text)
+                            .set("vertices", target_regions[r].size())
+                            .set("centroid_error", e.centroid)
+                            .set("angle_error_deg", e.angle_deg)
+                            .set("scale_error", e.scale)
+                            .set("shape_error", e.shape));
+    }
+    for (CAR::Polygon_soup& mesh : carried) mesh.points = resizer.carry(mesh.points, step.result);
+    points = step.result.points;
+    steps.push_back(std::move(step));
+  }
+  const CAR::Resizing_result& result = steps.back().result;
+
+  log(outputs.size() == 1 ? "writing " + outputs[0]
+                          : "writing " + std::to_string(outputs.size()) + " files to " + o.output);
   t0 = Clock::now();
-  CAR::write_model(o.output, output);
+  std::vector<CAR::Polygon_soup> written;
+  for (std::size_t k = 0; k < o.inputs.size(); ++k) written.push_back(scene.part(k, points));
+  written.insert(written.end(), carried.begin(), carried.end());
+  write_models(outputs, written);
   const double write_seconds = seconds_since(t0);
 
   if (!o.report_dir.empty()) {
-    const auto& pm = resizer.protective_mesh();
-    const auto& tm = resizer.timings();
-    report.set("protective_mesh", Json::object()
-                                      .set("vertices", pm.points.size())
-                                      .set("tets", pm.tets.size())
-                                      .set("min_dihedral_deg", pm.min_dihedral_deg)
-                                      .set("margin", options.protective_mesh.margin));
+    CAR::Vec3 total{1, 1, 1};
+    for (const CAR::Vec3& s : scales)
+      for (int a = 0; a < 3; ++a) total[a] *= s[a];
+    report.set("protective_mesh", mesh_report);
     report.set(
         "solver",
         Json::object()
@@ -340,21 +516,32 @@ int run(const CAR::cli::Options& o) {
             .set("smoothness", options.solver.smoothness)
             .set("steps", options.solver.steps)
             .set("iterations", options.solver.iterations));
-    timings.set("tetmesh", tm.tetmesh)
-        .set("embed", tm.embed)
-        .set("transfer", tm.transfer)
-        .set("factor", tm.factor)
-        .set("solve", result.mesh.solve_seconds)
-        .set("interpolate", result.interpolate_seconds)
+    Json step_list = Json::array();
+    double solve_seconds = 0, interpolate_seconds = 0;
+    for (const Step_record& step : steps) {
+      solve_seconds += step.result.mesh.solve_seconds;
+      interpolate_seconds += step.result.interpolate_seconds;
+      step_list.push(Json::object()
+                         .set("scale", step.scale)
+                         .set("solves", step.result.solves)
+                         .set("retries", step.result.retries_used)
+                         .set("factor_s", step.factor_seconds)
+                         .set("solve_s", step.result.mesh.solve_seconds)
+                         .set("region_targets", step.targets));
+    }
+    report.set("steps", step_list);
+    timings.set("tetmesh", preparation.tetmesh)
+        .set("embed", preparation.embed)
+        .set("transfer", preparation.transfer)
+        .set("factor", preparation.factor)
+        .set("solve", solve_seconds)
+        .set("interpolate", interpolate_seconds)
         .set("write", write_seconds);
-    report.set("quality", quality_report(soup, result.points, importance.importance, o.scale,
-                                         resizer.model_box().scaled(o.scale), result));
+    report.set("quality", quality_report(soup, points, importance.importance, total,
+                                         model_box.scaled(total), result));
     report.set("symmetries",
-               symmetry_report(symmetries, user_relations, soup.points, faces.triangles,
-                               &result.points, o.scale, resizer.symmetry_uses()));
-    Json mirrored = Json::array();
-    for (int a = 0; a < 3; ++a)
-      if (!pm.mirror_vertex[a].empty()) mirrored.push(Json(std::string(1, "xyz"[a])));
+               symmetry_report(symmetries, user_relations, soup.points, faces.triangles, &points,
+                               total, symmetry_uses));
     report.set("protective_mesh_mirrored_about", mirrored);
   }
   write_report();

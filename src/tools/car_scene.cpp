@@ -4,8 +4,11 @@
 // Writes a synthetic scene, and optionally the ids of its important vertices,
 // so that resizing can be run and judged on models with known answers.
 //
-//   car_scene NAME OUTPUT [--important-ids FILE]
+//   car_scene NAME OUTPUT [--important-ids FILE] [--parts DIR]
 //   car_scene --list
+//
+// --parts DIR also writes each part as DIR/<part name>.off, the scene as an
+// assembly exported part by part.
 
 #include <CGAL/Content_aware_resizing_3/model_io.h>
 #include <CGAL/Content_aware_resizing_3/scene_generator.h>
@@ -22,7 +25,25 @@ namespace car3 = CGAL::Content_aware_resizing_3;
 
 namespace {
 
-const char* const usage = "usage: car_scene NAME OUTPUT [--important-ids FILE] | car_scene --list";
+const char* const usage =
+    "usage: car_scene NAME OUTPUT [--important-ids FILE] [--parts DIR] | car_scene --list";
+
+// the vertices of part k of `scene`, with its polygons
+car3::Polygon_soup part_soup(const car3::Scene& scene, std::size_t k) {
+  car3::Polygon_soup part;
+  std::vector<std::size_t> index(scene.soup.points.size(), 0);
+  for (std::size_t v = 0; v < scene.soup.points.size(); ++v)
+    if (scene.part_of_vertex[v] == k) {
+      index[v] = part.points.size();
+      part.points.push_back(scene.soup.points[v]);
+    }
+  for (const auto& polygon : scene.soup.polygons)
+    if (scene.part_of_vertex[polygon[0]] == k) {
+      part.polygons.push_back(polygon);
+      for (std::size_t& v : part.polygons.back()) v = index[v];
+    }
+  return part;
+}
 
 // one 0-based id per line, written beside the target and renamed over it, as
 // write_model does, so a failure never leaves a partial file
@@ -60,7 +81,7 @@ int main(int argc, char** argv) {
     for (const std::string& name : car3::scene_names()) std::cout << name << "\n";
     return EXIT_SUCCESS;
   }
-  std::string ids_path;
+  std::string ids_path, parts_dir;
   std::vector<std::string> positional;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--important-ids") {
@@ -69,6 +90,12 @@ int main(int argc, char** argv) {
         return 2;
       }
       ids_path = args[++i];
+    } else if (args[i] == "--parts") {
+      if (i + 1 == args.size() || !parts_dir.empty()) {
+        std::cerr << usage << "\n";
+        return 2;
+      }
+      parts_dir = args[++i];
     } else if (args[i].size() > 1 && args[i][0] == '-') {
       std::cerr << "car_scene: unknown option " << args[i] << "\n";
       return 2;
@@ -85,6 +112,9 @@ int main(int argc, char** argv) {
     car3::write_model(positional[1], scene.soup);
     const std::vector<std::size_t> important = scene.important_vertices();
     if (!ids_path.empty()) write_ids(ids_path, important);
+    for (std::size_t k = 0; k < scene.part_names.size() && !parts_dir.empty(); ++k)
+      car3::write_model((std::filesystem::path(parts_dir) / (scene.part_names[k] + ".off")).string(),
+                        part_soup(scene, k));
     std::cout << positional[0] << ": " << scene.soup.points.size() << " vertices, "
               << scene.soup.polygons.size() << " triangles, " << scene.part_names.size()
               << " parts, " << important.size() << " important vertices -> " << positional[1]

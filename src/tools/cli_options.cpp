@@ -126,9 +126,20 @@ std::vector<std::size_t> select_region(const Region_spec& spec, const Polygon_so
   return selected;
 }
 
+// the rotation by `degrees` about `axis` (not zero), as a row-major matrix
+Mat3 axis_rotation(const std::vector<double>& axis, double degrees) {
+  const double length = std::hypot(axis[0], axis[1], axis[2]);
+  const double a = degrees * std::acos(-1.0) / 180, c = std::cos(a), s = std::sin(a);
+  const double x = axis[0] / length, y = axis[1] / length, z = axis[2] / length;
+  return {{{{c + x * x * (1 - c), x * y * (1 - c) - z * s, x * z * (1 - c) + y * s}},
+           {{y * x * (1 - c) + z * s, c + y * y * (1 - c), y * z * (1 - c) - x * s}},
+           {{z * x * (1 - c) - y * s, z * y * (1 - c) + x * s, c + z * z * (1 - c)}}}};
+}
+
 Options parse_command_line(int argc, const char* const* argv) {
   Options o;
   bool have_source = false;
+  double region_weight = 1;
   auto value = [&](int& i, const std::string& flag) -> std::string {
     if (i + 1 >= argc) throw Input_error(flag + ": missing value");
     return argv[++i];
@@ -141,8 +152,40 @@ Options parse_command_line(int argc, const char* const* argv) {
     } else if (arg == "-o" || arg == "--output") {
       o.output = value(i, arg);
     } else if (arg == "--scale") {
+      if (o.have_scale) throw Input_error("--scale given twice (use --then for further steps)");
       for (int a = 0; a < 3; ++a) o.scale[a] = parse_number(value(i, arg), "--scale");
       o.have_scale = true;
+    } else if (arg == "--then") {
+      if (!o.have_scale) throw Input_error("--then: give --scale first");
+      Vec3 step;
+      for (int a = 0; a < 3; ++a) step[a] = parse_number(value(i, arg), arg);
+      validate_scale(step);
+      o.then.push_back(step);
+    } else if (arg == "--translate" || arg == "--rotate" || arg == "--scale-region" ||
+               arg == "--pin") {
+      Region_operation op;
+      op.region = parse_region_spec(value(i, arg), arg);
+      op.step = o.then.size();
+      if (arg == "--translate") {
+        const auto d = parse_numbers(value(i, arg), 3, arg);
+        op.target.translation = {d[0], d[1], d[2]};
+      } else if (arg == "--rotate") {
+        const auto r = parse_numbers(value(i, arg), 4, arg);
+        if (!(std::hypot(r[0], r[1], r[2]) > 0))
+          throw Input_error("--rotate: the axis AX,AY,AZ must not be zero");
+        op.target.rotation = axis_rotation(r, r[3]);
+      } else if (arg == "--scale-region") {
+        op.target.scale = parse_number(value(i, arg), arg);
+        if (!(op.target.scale > 0) || op.target.scale > 1000)
+          throw Input_error("--scale-region: the factor must lie in (0, 1000]");
+      }
+      o.region_targets.push_back(op);
+    } else if (arg == "--region-weight") {
+      region_weight = parse_number(value(i, arg), arg);
+      if (!(region_weight > 0) || region_weight > 1e6)
+        throw Input_error("--region-weight: must lie in (0, 1e6]");
+    } else if (arg == "--also") {
+      o.also.push_back(value(i, arg));
     } else if (arg == "--important") {
       o.important.push_back(parse_region_spec(value(i, arg)));
     } else if (arg == "--importance") {
@@ -227,13 +270,12 @@ Options parse_command_line(int argc, const char* const* argv) {
       o.quiet = true;
     } else if (!arg.empty() && arg[0] == '-') {
       throw Input_error("unknown option " + arg + " (see --help)");
-    } else if (o.input.empty()) {
-      o.input = arg;
     } else {
-      throw Input_error("unexpected argument '" + arg + "' (one input file)");
+      o.inputs.push_back(arg);
     }
   }
-  if (o.input.empty()) throw Input_error("missing INPUT (see --help)");
+  if (o.inputs.empty()) throw Input_error("missing INPUT (see --help)");
+  for (Region_operation& op : o.region_targets) op.target.weight = region_weight;
   // the paper's free space: 1/4 to 1/3 of the mean surface importance
   o.resizing.exterior_importance = o.resizing.transfer == Importance_transfer::paper ? 0.3 : 0.0;
   if (!have_source)
@@ -244,6 +286,8 @@ Options parse_command_line(int argc, const char* const* argv) {
   if (o.analyze) {
     if (o.report_dir.empty()) throw Input_error("--analyze: missing --report DIR");
     if (!o.output.empty()) throw Input_error("--analyze writes no model: drop -o");
+    if (!o.then.empty() || !o.region_targets.empty() || !o.also.empty())
+      throw Input_error("--analyze resizes nothing: drop --then, region targets and --also");
   } else {
     if (o.output.empty()) throw Input_error("missing -o OUTPUT");
     if (!o.have_scale) throw Input_error("missing --scale SX SY SZ");
@@ -254,12 +298,37 @@ Options parse_command_line(int argc, const char* const* argv) {
 
 const char* usage() {
   return R"(usage: car_resize INPUT -o OUTPUT --scale SX SY SZ [options]
+       car_resize PART1 PART2 ... -o OUTDIR --scale SX SY SZ [options]
        car_resize INPUT --analyze --report DIR [--scale SX SY SZ] [options]
 
 Content-aware resizing: INPUT (.off .obj .ply .stl, any polygon soup) is
 resized by SX, SY, SZ along x, y, z; important regions keep their shape
 while unimportant space absorbs the stretch. OUTPUT has the input's
 vertices (same order, moved) and faces, in the format of its extension.
+Several inputs are the parts of one scene, resized together in one
+protective mesh; each is written under its own name in the existing folder
+OUTDIR (so is each --also mesh, and -o is then a folder too).
+
+resizing steps:
+  --then SX SY SZ    resize the result again (repeatable, the paper's
+                     repeated resizing): the deformed protective mesh and
+                     the symmetries are carried over, the importance is
+                     computed for the new stretch
+  --also FILE        carry another mesh (an animation frame, a proxy)
+                     through the same deformation, unresized for; it must
+                     lie within the protective box (repeatable)
+
+region targets (the paper's user constraints; soft, repeatable; SPEC as
+for --important, selected on the input; each applies to the step it
+follows, the first if it comes before any --then; a targeted region is
+also important; in the resized frame, its centroid goes where naive
+scaling puts it):
+  --translate SPEC DX,DY,DZ   and moved by DX,DY,DZ (input units)
+  --rotate SPEC AX,AY,AZ,DEG  turned by DEG degrees about the axis through
+                              its centroid (rotation-aware iterations then)
+  --scale-region SPEC F       scaled uniformly by F about its centroid
+  --pin SPEC                  kept as it is, in shape and size
+  --region-weight L  pull of each region, the paper's lambda1 (1)
 
 options:
   --important SPEC   mark a region as important (repeatable); SPEC is
@@ -319,6 +388,10 @@ examples:
       --important sphere:-1,0,0.45,0.36 --important sphere:1,0,0.45,0.36
   car_resize car.off -o car_long.off --scale 1.4 1 1 --symmetry none \
       --reflect 0,1,0,0 --rigid-pair component:2 component:3
+  car_resize car.off -o car_long.off --scale 1.4 1 1 \
+      --rotate box:-0.9,0.452,0,-0.4,0.7,0.5 0,1,0,20
+  car_resize car.off -o car_tall.off --scale 1 0.8 1 --then 1 1 1.3
+  car_resize top.stl legs.stl vase.stl -o resized/ --scale 1.5 1 1
   car_resize bunny.off --analyze --report bunny_analysis
 )";
 }

@@ -36,10 +36,24 @@ std::vector<std::size_t> select_region(const Region_spec& spec, const Polygon_so
                                        const std::vector<std::size_t>& component,
                                        std::size_t number_of_components);
 
+/// One `--translate`, `--rotate`, `--scale-region` or `--pin`: a user target
+/// on a region, for one resizing step.
+struct Region_operation {
+  Region_spec region;
+  Region_target target;  ///< without its points, selected at run time
+  std::size_t step = 0;  ///< 0 for `--scale`, k for the k-th `--then`
+};
+
 struct Options {
-  std::string input, output, report_dir;
+  std::vector<std::string> inputs;  ///< one model, or the parts of one scene
+  std::string output, report_dir;
+  /// `--also FILE`: meshes carried through the deformation, not resized for
+  std::vector<std::string> also;
   Vec3 scale{{1, 1, 1}};
   bool have_scale = false;  ///< only `--analyze` may go without
+  /// `--then SX SY SZ`: further resizing steps, each of the previous result
+  std::vector<Vec3> then;
+  std::vector<Region_operation> region_targets;
   std::vector<Region_spec> important;
   /// source: `--importance`, or user with `--important` regions, else automatic
   Importance_options importance;
@@ -58,6 +72,9 @@ struct Options {
 
 /// parses argv; throws Input_error for bad usage
 Options parse_command_line(int argc, const char* const* argv);
+
+/// whether -o names a folder: several inputs or `--also` meshes
+inline bool writes_a_folder(const Options& o) { return o.inputs.size() > 1 || !o.also.empty(); }
 
 const char* usage();
 

@@ -40,8 +40,9 @@ struct Resizing_options {
   double exterior_importance = 0;
   /// relative tolerance on the model's own extent per axis: the box target
   /// is corrected (secant steps, back-substitution only) until the model's
-  /// extent meets the requested one within it. Pulling the extreme vertices
-  /// instead acts as point loads and folds tetrahedra around them.
+  /// extent meets the requested one within it (the extent of the points in
+  /// no region target, which go where they are asked). Pulling the extreme
+  /// vertices instead acts as point loads and folds tetrahedra around them.
   double extent_tolerance = 0.002;
   /// solves allowed for meeting `extent_tolerance`
   int extent_iterations = 5;
@@ -91,6 +92,37 @@ struct Resizing_result {
   double interpolate_seconds = 0;
 };
 
+/// \ingroup PkgContentAwareResizing3Ref
+/// A user target on a region of the model (the paper's F_U, soft), in the
+/// frame of the resized model: the region keeps its shape, scaled by
+/// `scale` and then turned by `rotation` about its centroid, and its
+/// centroid goes where naive scaling puts it (its place relative to the
+/// resized box), moved by `translation`. With the defaults the region is
+/// pinned: unchanged in shape and size, at its relative place.
+///
+/// The region's tetrahedra (those its surface crosses and those it
+/// encloses) take the region's rotation x scale as their content target,
+/// and its points are pulled to their targets. Mark the region important
+/// too (`car_resize` does), or the space around it is as stiff as the
+/// region and the pull alone moves it.
+struct Region_target {
+  std::vector<std::size_t> points;  ///< model point indices (no point in two regions)
+  double scale = 1;
+  Mat3 rotation{{{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}}};
+  Vec3 translation{{0, 0, 0}};
+  /// the paper's lambda1: the pull of the whole region, as strong at 1 as
+  /// fully important content filling the box (`Region_constraint::weight`
+  /// times the contrast)
+  double weight = 1;
+};
+
+/// What a change to a resizer cost.
+enum class Update_cost {
+  re_solve,  ///< nothing rebuilt: the next `resize()` only back-substitutes
+  refactor,  ///< the system was assembled and factorised again (protective mesh kept)
+  rebuild    ///< the protective mesh and everything after it were built again
+};
+
 /// How a resizer keeps a symmetry relation.
 enum class Symmetry_use {
   term,           ///< by the symmetry term's rows
@@ -108,8 +140,18 @@ struct Preparation_timings {
 /// the embedding and the factorisation are built once by the constructor;
 /// `resize()` only back-substitutes (unless it must retry after a fold).
 ///
-/// The result of `resize(s)` does not depend on earlier calls: a re-solve
-/// equals a fresh solve.
+/// What a change costs (each setter returns it):
+/// - a new target scale (`resize()`), new motions of the same regions
+///   (`set_region_targets()` with the same points and weights), new extent
+///   or retry options: back-substitution only;
+/// - regions with other points or weights, new importance (transferred
+///   again to the same protective mesh), the contrast, the solver options,
+///   the symmetry weight: the system is assembled and factorised again;
+/// - the protective-mesh options, the relations, the transfer, mirroring:
+///   everything is built again, as a new resizer would be.
+///
+/// The result of `resize(s)` depends only on the model, the current
+/// settings and `s`, not on earlier calls: a re-solve equals a fresh solve.
 class Model_resizer {
  public:
   /// `points` and `triangles` describe the model (any soup); `importance`
@@ -118,10 +160,36 @@ class Model_resizer {
                 const std::vector<std::array<std::size_t, 3>>& triangles,
                 const std::vector<double>& importance, Resizing_options options = {});
   ~Model_resizer();
+  Model_resizer(Model_resizer&&) noexcept;
+  Model_resizer& operator=(Model_resizer&&) noexcept;
 
   /// the model scaled by `scale` per axis, content-aware; throws
   /// `Resizing_failure` if every attempt folds a tetrahedron
   Resizing_result resize(const Vec3& scale) const;
+
+  /// replaces the region targets (empty: none); throws `Input_error` for an
+  /// empty region, a point out of range or in two regions, or a scale or
+  /// weight that is not finite and positive, or a `rotation` that is not one
+  Update_cost set_region_targets(std::vector<Region_target> targets);
+  /// replaces the model's importance (one value in [0,1] per point); the
+  /// protective mesh, graded for the importance it was built with, is kept
+  Update_cost set_importance(std::vector<double> importance);
+  /// replaces the options, rebuilding only what they change
+  Update_cost set_options(Resizing_options options);
+  const Resizing_options& options() const;
+  const std::vector<Region_target>& region_targets() const;
+  /// a resizer of `result`'s model, for resizing it again (the paper's
+  /// repeated resizing, its Fig. 13): the protective mesh as `result`
+  /// deformed it (no new Mesh_3 run), the embedding, and the symmetry
+  /// relations with their pairs carried along and refitted are reused;
+  /// `importance` (one value per point, for the next target) is
+  /// transferred and the system factorised. The region targets are not
+  /// carried. The mirrors stay where `result` is mirror-symmetric.
+  Model_resizer continued(const Resizing_result& result, std::vector<double> importance) const;
+  /// the model's points carried by a result: `points` (anywhere in the
+  /// protective box, for example another mesh or an animation frame)
+  /// moved as the space is; throws `Input_error` for a point outside the box
+  std::vector<Vec3> carry(const std::vector<Vec3>& points, const Resizing_result& result) const;
 
   const Protective_mesh& protective_mesh() const;
   const Embedding& embedding() const;
@@ -137,9 +205,15 @@ class Model_resizer {
   const std::vector<Symmetry_use>& symmetry_uses() const;
 
  private:
+  Model_resizer();
   struct Impl;
   std::unique_ptr<Impl> m_impl;
 };
+
+/// where `target` sends its region of the model `points` (whose bounding
+/// box is `model_box`) resized by `scale`
+Region_motion region_motion(const Region_target& target, const std::vector<Vec3>& points,
+                            const Axis_box& model_box, const Vec3& scale);
 
 /// checks a target scale: three finite factors in (0, 1000]; throws `Input_error`
 void validate_scale(const Vec3& scale);

@@ -7,6 +7,7 @@
 #ifndef CGAL_CONTENT_AWARE_RESIZING_3_QUALITY_H
 #define CGAL_CONTENT_AWARE_RESIZING_3_QUALITY_H
 
+#include <CGAL/Content_aware_resizing_3/model_resizer.h>
 #include <CGAL/Content_aware_resizing_3/symmetry.h>
 #include <CGAL/Content_aware_resizing_3/types.h>
 
@@ -49,6 +50,20 @@ Vec3 extent_error(const std::vector<Vec3>& after, const Axis_box& target);
 /// to after, over the diagonal of their box before times the fitted scale
 double part_shape_error(const std::vector<Vec3>& before, const std::vector<Vec3>& after,
                         const std::vector<std::size_t>& vertices);
+
+/// How far a resized region is from its `Region_target`.
+struct Region_target_error {
+  double centroid = 0;   ///< from its destination, over the diagonal of the model's box before
+  double angle_deg = 0;  ///< between its fitted rotation (Umeyama) and the requested one
+  double scale = 0;      ///< |fitted scale / requested scale - 1|
+  double shape = 0;      ///< `part_shape_error()` of the region
+};
+
+/// the error of the model `after` against `target`, set on the model
+/// `before` resized by `scale` (`region_motion()`)
+Region_target_error region_target_error(const std::vector<Vec3>& before,
+                                        const std::vector<Vec3>& after,
+                                        const Region_target& target, const Vec3& scale);
 
 /// the reflection (or rigid) residual of DESIGN.md: RMS of `|T(a_v) - a_s|`
 /// over the `pairs` (`symmetric_surface_pairs()`) of the model `after`

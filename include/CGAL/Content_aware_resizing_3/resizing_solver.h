@@ -50,22 +50,35 @@ struct Solver_options {
   double frame_alignment = 1;
 };
 
-/// A soft constraint on one coordinate of an embedded point:
-/// weight * (B_i x - value)^2, the value given at solve time. Weights are
-/// relative: 1 is as strong as the content term of the whole mesh spread
-/// over one point at one diagonal of distance.
-struct Point_constraint {
-  std::array<std::size_t, 4> vertices;  ///< protective-mesh vertices of the containing tet
-  std::array<double, 4> weights;        ///< barycentric weights
-  int axis;
-  double weight;
-};
-
 /// A point located in the protective mesh: the vertices of its tetrahedron
 /// and its barycentric weights.
 struct Embedded_point {
   std::array<std::size_t, 4> vertices;
   std::array<double, 4> weights;
+};
+
+/// \ingroup PkgContentAwareResizing3Ref
+/// A user target on a region (the paper's F_U, soft): the region's embedded
+/// points are pulled to the image of their rest positions under an affine
+/// motion given at solve time (`Region_motion`), and its tetrahedra take the
+/// motion's linear part as their content target instead of the local step's
+/// fit, so that a part turned or scaled on request is not held back by its
+/// own stiffness.
+struct Region_constraint {
+  std::vector<Embedded_point> points;
+  /// tetrahedra whose content target is the motion's linear part
+  std::vector<std::size_t> tets;
+  /// the pull of the whole region, spread evenly over its points: 1 is as
+  /// strong as content of weight 1 (unimportant space) filling the box, at
+  /// one box diagonal of distance
+  double weight = 1;
+};
+
+/// Where a region goes: its points' rest centroid c to `destination`, and
+/// every point p to `destination + linear (p - c)`.
+struct Region_motion {
+  Mat3 linear{{{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}}};  ///< rotation x scale
+  Vec3 destination{{0, 0, 0}};
 };
 
 /// \ingroup PkgContentAwareResizing3Ref
@@ -87,8 +100,9 @@ struct Symmetry_constraint {
   Symmetry_relation relation;
   /// `{p, q}` with q at the image of p at rest
   std::vector<std::array<Embedded_point, 2>> pairs;
-  /// the relation's weight, relative like `Point_constraint::weight`: the
-  /// paper's lambda3 w_i
+  /// the relation's weight, the paper's lambda3 w_i: 1 is as strong as the
+  /// content term of the whole mesh spread over the pairs at one box
+  /// diagonal of asymmetry
   double weight = 2;
 };
 
@@ -106,16 +120,16 @@ struct Solve_result {
 /// progressive step and every new target.
 ///
 /// What the factorisation depends on: the mesh, the importance and contrast,
-/// the options' energy and smoothness, the set of constraints (points,
-/// axes, weights) and the symmetry relations (pairs, weights, and the rest
-/// transformations' linear parts). A new target scale or new constraint values only
-/// back-substitute; anything else needs a new solver.
+/// the options' energy and smoothness, the regions (their points,
+/// tetrahedra and weights) and the symmetry relations (pairs, weights, and
+/// the rest transformations' linear parts). A new target scale or new
+/// region motions only back-substitute; anything else needs a new solver.
 class Resizing_solver {
  public:
   /// `importance` holds a value in [0,1] per mesh vertex; a tetrahedron's
   /// content weight is 1 + (contrast - 1) x (mean importance of its vertices).
   Resizing_solver(const Protective_mesh& mesh, const std::vector<double>& importance,
-                  double contrast, std::vector<Point_constraint> constraints,
+                  double contrast, std::vector<Region_constraint> regions,
                   const Solver_options& options,
                   std::vector<Symmetry_constraint> symmetries = {});
   ~Resizing_solver();
@@ -123,8 +137,13 @@ class Resizing_solver {
   Resizing_solver& operator=(Resizing_solver&&) noexcept;
 
   /// deforms the mesh so its box becomes `mesh.box.scaled(scale)`;
-  /// `constraint_values[k]` is the target of constraint k.
-  Solve_result solve(const Vec3& scale, const std::vector<double>& constraint_values) const;
+  /// `motions[k]` is where region k goes (one per region). Progressive
+  /// steps ramp each motion from rest (the rotation by its angle).
+  Solve_result solve(const Vec3& scale, const std::vector<Region_motion>& motions = {}) const;
+
+  /// changes how `solve()` iterates: the options' `steps`, `iterations` and
+  /// `rotations`, which the factorisation does not depend on
+  void set_schedule(int steps, int iterations, bool rotations);
 
   double factor_seconds() const;
   /// name of the sparse factorisation in use ("CHOLMOD" or "Eigen SimplicialLDLT")

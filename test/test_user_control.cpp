@@ -1,0 +1,300 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// User control: region targets (the paper's F_U) against what was asked,
+// what a change to a resizer costs, repeated resizing, carried meshes.
+#include <CGAL/Content_aware_resizing_3/model_resizer.h>
+#include <CGAL/Content_aware_resizing_3/quality.h>
+#include <CGAL/Content_aware_resizing_3/scene_generator.h>
+#include <CGAL/Content_aware_resizing_3/symmetry_detection.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+namespace CAR = CGAL::Content_aware_resizing_3;
+
+namespace {
+
+using Triangles = std::vector<std::array<std::size_t, 3>>;
+
+CAR::Mat3 rotation(int axis, double degrees) {
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(degrees * M_PI / 180, Eigen::Vector3d::Unit(axis)).toRotationMatrix();
+  CAR::Mat3 m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m[i][j] = R(i, j);
+  return m;
+}
+
+// the vertices of each part of a scene, in order
+std::vector<std::vector<std::size_t>> part_vertices(const CAR::Scene& scene) {
+  std::vector<std::vector<std::size_t>> parts(scene.part_names.size());
+  for (std::size_t v = 0; v < scene.soup.points.size(); ++v)
+    parts[scene.part_of_vertex[v]].push_back(v);
+  return parts;
+}
+
+// RMS distance between two parts after the best rigid motion of `a` onto
+// `b`, vertex k onto vertex k, over the diagonal of `a`'s box: 0 for
+// congruent copies (the car's wheels are translates of one cylinder).
+double congruence_residual(const std::vector<CAR::Vec3>& points, const std::vector<std::size_t>& a,
+                           const std::vector<std::size_t>& b) {
+  Eigen::Matrix3Xd pa(3, Eigen::Index(a.size())), pb(3, Eigen::Index(b.size()));
+  std::vector<CAR::Vec3> part;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    for (int c = 0; c < 3; ++c) {
+      pa(c, Eigen::Index(k)) = points[a[k]][c];
+      pb(c, Eigen::Index(k)) = points[b[k]][c];
+    }
+    part.push_back(points[a[k]]);
+  }
+  const Eigen::Matrix4d T = Eigen::umeyama(pa, pb, false);
+  const Eigen::Matrix3Xd moved =
+      (T.topLeftCorner<3, 3>() * pa).colwise() + T.topRightCorner<3, 1>();
+  return std::sqrt((moved - pb).colwise().squaredNorm().mean()) /
+         CAR::bounding_box(part).diagonal();
+}
+
+double max_distance(const std::vector<CAR::Vec3>& a, const std::vector<CAR::Vec3>& b) {
+  double worst = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    worst = std::max(worst, std::hypot(a[i][0] - b[i][0], a[i][1] - b[i][1], a[i][2] - b[i][2]));
+  return worst;
+}
+
+// A scene prepared once, its important parts marked.
+struct Prepared {
+  CAR::Scene scene;
+  Triangles triangles;
+  std::vector<double> importance;
+  std::vector<std::vector<std::size_t>> parts;
+  std::unique_ptr<CAR::Model_resizer> resizer;
+
+  Prepared(CAR::Scene s, bool symmetry) : scene(std::move(s)) {
+    triangles = CAR::triangulate_polygons(scene.soup).triangles;
+    importance.assign(scene.soup.points.size(), 0.0);
+    for (std::size_t v : scene.important_vertices()) importance[v] = 1;
+    parts = part_vertices(scene);
+    CAR::Resizing_options options;
+    if (symmetry) {
+      options.symmetries = CAR::detect_symmetries(scene.soup.points, triangles);
+      CAR::weight_by_importance(options.symmetries, importance);
+    }
+    resizer =
+        std::make_unique<CAR::Model_resizer>(scene.soup.points, triangles, importance, options);
+  }
+  const std::vector<std::size_t>& part(const std::string& name) const {
+    const auto k = std::find(scene.part_names.begin(), scene.part_names.end(), name);
+    return parts[std::size_t(k - scene.part_names.begin())];
+  }
+};
+
+class UserControl : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    car = new Prepared(CAR::make_car(), true);
+    barbell = new Prepared(CAR::make_barbell(), false);
+  }
+  static void TearDownTestSuite() {
+    delete car;
+    delete barbell;
+  }
+  // every test starts without region targets
+  void SetUp() override {
+    car->resizer->set_region_targets({});
+    barbell->resizer->set_region_targets({});
+  }
+  static Prepared* car;
+  static Prepared* barbell;
+};
+Prepared* UserControl::car = nullptr;
+Prepared* UserControl::barbell = nullptr;
+
+}  // namespace
+
+// The paper's Fig. 12: one wheel turned on request, about its axle and
+// steered, while the symmetry term keeps the other wheels congruent.
+TEST_F(UserControl, ATurnedWheelLandsWhereAskedAndTheOtherWheelsStayCongruent) {
+  const CAR::Vec3 scale{1.4, 1, 1};
+  const std::vector<std::string> others{"wheel_front_left", "wheel_front_right",
+                                        "wheel_rear_right"};
+  for (const auto& [axis, degrees] : {std::pair<int, double>{1, 20}, {2, 10}}) {
+    CAR::Region_target turn;
+    turn.points = car->part("wheel_rear_left");
+    turn.rotation = rotation(axis, degrees);
+    car->resizer->set_region_targets({turn});
+    const CAR::Resizing_result r = car->resizer->resize(scale);
+    const std::string name = "axis " + std::to_string(axis);
+    EXPECT_EQ(r.mesh.inverted_tets, 0u) << name;
+    const CAR::Region_target_error e =
+        CAR::region_target_error(car->scene.soup.points, r.points, turn, scale);
+    RecordProperty(name + "_centroid_error", std::to_string(e.centroid));
+    RecordProperty(name + "_angle_error_deg", std::to_string(e.angle_deg));
+    RecordProperty(name + "_retries", std::to_string(r.retries_used));
+    EXPECT_LE(e.centroid, 0.01) << name;
+    EXPECT_LE(e.angle_deg, 1.0) << name;
+    for (std::size_t i = 0; i < others.size(); ++i) {
+      EXPECT_LT(CAR::part_shape_error(car->scene.soup.points, r.points, car->part(others[i])), 1e-3)
+          << name << " " << others[i];
+      for (std::size_t j = i + 1; j < others.size(); ++j)
+        EXPECT_LT(congruence_residual(r.points, car->part(others[i]), car->part(others[j])), 1e-3)
+            << name << " " << others[i] << " " << others[j];
+    }
+  }
+  car->resizer->set_region_targets({});
+}
+
+TEST_F(UserControl, TranslatedScaledAndPinnedRegionsEndWhereAsked) {
+  const CAR::Vec3 scale{1.5, 1, 1};
+  CAR::Region_target lift, grow;
+  lift.points = barbell->part("right_sphere");
+  lift.translation = {0, 0, 0.1};  // 3% of the diagonal
+  grow.points = barbell->part("left_sphere");
+  grow.scale = 1.15;  // 1.3 pushes it through the mat, which folds
+  barbell->resizer->set_region_targets({lift, grow});
+  CAR::Resizing_result r = barbell->resizer->resize(scale);
+  EXPECT_EQ(r.mesh.inverted_tets, 0u);
+  const auto& before = barbell->scene.soup.points;
+  for (const CAR::Region_target& t : {lift, grow}) {
+    const auto e = CAR::region_target_error(before, r.points, t, scale);
+    EXPECT_LE(e.centroid, 0.01);
+    EXPECT_LE(e.scale, 0.01);
+    EXPECT_LE(e.angle_deg, 1.0);
+  }
+
+  CAR::Region_target pin_left, pin_right;
+  pin_left.points = barbell->part("left_sphere");
+  pin_right.points = barbell->part("right_sphere");
+  barbell->resizer->set_region_targets({pin_left, pin_right});
+  r = barbell->resizer->resize(scale);
+  for (const CAR::Region_target& t : {pin_left, pin_right}) {
+    const auto e = CAR::region_target_error(before, r.points, t, scale);
+    RecordProperty("pinned_shape_error", std::to_string(e.shape));
+    EXPECT_LT(e.shape, 1e-3);
+    EXPECT_LE(e.centroid, 0.01);
+    EXPECT_LE(e.scale, 0.01);
+  }
+  barbell->resizer->set_region_targets({});
+}
+
+TEST_F(UserControl, NewMotionsOfTheSameRegionsOnlyReSolveAndAReSolveEqualsAFreshSolve) {
+  CAR::Model_resizer& resizer = *barbell->resizer;
+  CAR::Region_target a;
+  a.points = barbell->part("right_sphere");
+  a.translation = {0, 0, 0.05};
+  CAR::Region_target b = a;
+  b.translation = {0.05, 0, -0.05};
+  b.rotation = rotation(0, 5);
+  EXPECT_EQ(resizer.set_region_targets({a}), CAR::Update_cost::refactor);
+  const auto first = resizer.resize({1.5, 1, 1});
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(resizer.set_region_targets({b}), CAR::Update_cost::re_solve);
+  const auto other = resizer.resize({1.2, 1.1, 1});
+  RecordProperty(
+      "re_solve_ms",
+      std::to_string(1e3 *
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()));
+  EXPECT_GT(max_distance(first.points, other.points), 1e-3);
+  EXPECT_EQ(resizer.set_region_targets({a}), CAR::Update_cost::re_solve);
+  EXPECT_EQ(resizer.resize({1.5, 1, 1}).points, first.points);  // bit for bit
+  // other points or weights are other rows in the matrix
+  a.weight = 2;
+  EXPECT_EQ(resizer.set_region_targets({a}), CAR::Update_cost::refactor);
+  EXPECT_EQ(resizer.set_region_targets({}), CAR::Update_cost::refactor);
+}
+
+TEST_F(UserControl, WhatAChangeCostsIsWhatItSays) {
+  CAR::Model_resizer& resizer = *barbell->resizer;
+  const CAR::Vec3 scale{1.5, 1, 1};
+  const auto before = resizer.resize(scale);
+  CAR::Resizing_options options = resizer.options();
+  options.extent_tolerance = 0.001;
+  EXPECT_EQ(resizer.set_options(options), CAR::Update_cost::re_solve);
+  options.contrast = 100;
+  EXPECT_EQ(resizer.set_options(options), CAR::Update_cost::refactor);
+  EXPECT_GT(max_distance(resizer.resize(scale).points, before.points), 1e-3);
+  options.contrast = 1000;
+  options.extent_tolerance = 0.002;
+  EXPECT_EQ(resizer.set_options(options), CAR::Update_cost::refactor);
+  EXPECT_EQ(resizer.resize(scale).points, before.points);
+
+  // new importance, and back: the same mesh, the same result
+  std::vector<double> flat(barbell->importance.size(), 0.5);
+  EXPECT_EQ(resizer.set_importance(flat), CAR::Update_cost::refactor);
+  EXPECT_GT(max_distance(resizer.resize(scale).points, before.points), 1e-3);
+  resizer.set_importance(barbell->importance);
+  EXPECT_EQ(resizer.resize(scale).points, before.points);
+
+  EXPECT_THROW(resizer.set_importance(std::vector<double>(flat.size(), 2.0)), CAR::Input_error);
+  CAR::Region_target empty;
+  EXPECT_THROW(resizer.set_region_targets({empty}), CAR::Input_error);
+  CAR::Region_target twice;
+  twice.points = {0, 0};
+  EXPECT_THROW(resizer.set_region_targets({twice}), CAR::Input_error);
+  CAR::Region_target sheared;
+  sheared.points = {0};
+  sheared.rotation[0][1] = 0.5;
+  EXPECT_THROW(resizer.set_region_targets({sheared}), CAR::Input_error);
+}
+
+TEST_F(UserControl, AMeshOptionRebuildsEverything) {
+  CAR::Model_resizer resizer(barbell->scene.soup.points, barbell->triangles, barbell->importance);
+  CAR::Resizing_options options = resizer.options();
+  options.protective_mesh.target_tets = 15000;
+  EXPECT_EQ(resizer.set_options(options), CAR::Update_cost::rebuild);
+  EXPECT_LT(resizer.protective_mesh().tets.size(), 20000u);
+  EXPECT_EQ(resizer.resize({1.5, 1, 1}).mesh.inverted_tets, 0u);
+}
+
+// The paper's Fig. 13: resizing the result again, from the deformed mesh.
+TEST_F(UserControl, RepeatedResizingComposesTheSteps) {
+  const auto& input = barbell->scene.soup.points;
+  const CAR::Resizing_result first = barbell->resizer->resize({1, 0.8, 1});
+  const CAR::Model_resizer next = barbell->resizer->continued(first, barbell->importance);
+  // a unit step leaves the result where it is
+  EXPECT_LT(max_distance(next.resize({1, 1, 1}).points, first.points),
+            1e-9 * barbell->resizer->model_box().diagonal());
+  const CAR::Resizing_result second = next.resize({1, 1, 1.3});
+  EXPECT_EQ(second.mesh.inverted_tets, 0u);
+  const CAR::Vec3 error =
+      CAR::extent_error(second.points, CAR::bounding_box(input).scaled({1, 0.8, 1.3}));
+  for (int a = 0; a < 3; ++a) EXPECT_LT(error[a], 0.005) << "axis " << a;
+  // the spheres stayed round through both steps
+  for (const char* sphere : {"left_sphere", "right_sphere"})
+    EXPECT_LT(CAR::part_shape_error(input, second.points, barbell->part(sphere)), 0.01) << sphere;
+  EXPECT_EQ(next.protective_mesh().tets, barbell->resizer->protective_mesh().tets);
+}
+
+TEST_F(UserControl, RepeatedResizingCarriesTheSymmetriesAndTheMirrors) {
+  const CAR::Resizing_result first = car->resizer->resize({1.3, 1, 1});
+  const CAR::Model_resizer next = car->resizer->continued(first, car->importance);
+  ASSERT_EQ(next.symmetries().size(), car->resizer->symmetries().size());
+  for (int a = 0; a < 3; ++a)
+    EXPECT_EQ(next.protective_mesh().mirror_vertex[a].empty(),
+              car->resizer->protective_mesh().mirror_vertex[a].empty());
+  // the mid-plane moved with the model and is still its mid-plane
+  for (const CAR::Symmetry_relation& r : next.symmetries())
+    if (r.type == CAR::Symmetry_type::reflection && std::abs(r.normal[1]) == 1)
+      EXPECT_NEAR(r.offset * r.normal[1], next.model_box().center(1), 1e-9);
+  const CAR::Resizing_result second = next.resize({1, 1.2, 1});
+  EXPECT_EQ(second.mesh.inverted_tets, 0u);
+  EXPECT_LT(congruence_residual(second.points, car->part("wheel_front_left"),
+                                car->part("wheel_rear_right")),
+            1e-3);
+}
+
+TEST_F(UserControl, CarriedPointsMoveExactlyAsTheSpace) {
+  const CAR::Resizing_result r = barbell->resizer->resize({1.5, 1, 1});
+  const auto& points = barbell->scene.soup.points;
+  EXPECT_LT(max_distance(barbell->resizer->carry(points, r), r.points),
+            1e-12 * barbell->resizer->model_box().diagonal());
+  // a point in the space around the model follows the space
+  const CAR::Axis_box& box = barbell->resizer->protective_mesh().box;
+  const CAR::Vec3 corner = box.min;
+  EXPECT_NEAR(barbell->resizer->carry({corner}, r)[0][0], box.scaled(r.box_scale).min[0],
+              1e-12 * box.diagonal());
+  EXPECT_THROW(barbell->resizer->carry({{box.max[0] + 1, 0, 0}}, r), CAR::Input_error);
+}
