@@ -32,6 +32,7 @@ add_library(content_aware_resizing_3
   src/embedding.cpp
   src/importance_transfer.cpp
   src/resizing_solver.cpp
+  src/sparse_spd_solver.cpp
   src/quality.cpp
   src/symmetry.cpp
   src/symmetry_detection.cpp
@@ -47,9 +48,10 @@ if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
   target_include_directories(content_aware_resizing_3 PRIVATE ${CHOLMOD_INCLUDE_DIR})
   target_link_libraries(content_aware_resizing_3 PRIVATE ${CHOLMOD_LIBRARY})
   target_compile_definitions(content_aware_resizing_3 PRIVATE CAR3_HAS_CHOLMOD)
-  message(STATUS "Content_aware_resizing_3: CHOLMOD found, used for factorisation")
+  set(CAR3_HAS_CHOLMOD ON)  # for the tests of the default
+  message(STATUS "Content_aware_resizing_3: CHOLMOD found, the default linear solver")
 else()
-  message(STATUS "Content_aware_resizing_3: CHOLMOD not found, using Eigen SimplicialLDLT")
+  message(STATUS "Content_aware_resizing_3: CHOLMOD not found, Eigen SimplicialLDLT is the default")
 endif()
 
 # what the command-line tools share: options, reports, pictures (libpng)

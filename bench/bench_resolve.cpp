@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
               "iteration(s); build %.2f s (tet mesh %.2f, factor %.3f, %s)\n\n",
               pm.tets.size(), pm.points.size(), pm.min_dihedral_deg, options.solver.iterations, build,
               resizer.timings().tetmesh, resizer.timings().factor,
-              CAR::Resizing_solver::factorization_name());
+              CAR::linear_solver_name(options.solver.linear_solver));
   std::printf("| scale | re-solve median ms | interpolate median ms | sphere anisotropy | naive | "
               "naive / ours | min det J | solves | retries |\n|---|---|---|---|---|---|---|---|---|\n");
   for (const CAR::Vec3 s : {CAR::Vec3{1.5, 1, 1}, CAR::Vec3{1, 1.4, 1}, CAR::Vec3{2, 1.2, 1}}) {

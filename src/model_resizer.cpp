@@ -259,6 +259,7 @@ void validate_options(const Resizing_options& o) {
     throw Input_error("the symmetry weight must be finite and non-negative");
   if (!(o.mirror_support >= 0 && o.mirror_support <= 1))
     throw Input_error("the mirror support must lie in [0,1]");
+  validate_linear_solver(o.solver.linear_solver);  // before the protective mesh
   for (const Symmetry_relation& r : o.symmetries)
     if (!(r.weight >= 0) || !std::isfinite(r.weight))
       throw Input_error("symmetry relation weights must be finite and non-negative");
@@ -790,10 +791,13 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
   double solve_seconds = 0;
   const std::vector<Region_motion> motions = region_motions(scale);
   const Axis_box rest_extent = extent_box(points);
+  std::size_t linear_iterations = 0;
   for (int it = 0; it < options.extent_iterations; ++it) {
     r.mesh = solver.solve(box_scale, motions);
     solve_seconds += r.mesh.solve_seconds;
+    linear_iterations += r.mesh.linear_iterations;
     r.mesh.solve_seconds = solve_seconds;  // all the solves this target took
+    r.mesh.linear_iterations = linear_iterations;
     const auto t0 = std::chrono::steady_clock::now();
     r.points = embedding.interpolate(mesh, r.mesh.positions);
     r.interpolate_seconds = seconds_since(t0);
@@ -839,11 +843,13 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
           " inverted tetrahedra; more smoothing and steps, contrast " + std::to_string(contrast));
     const int solves = result.solves;
     const double seconds = result.mesh.solve_seconds;
+    const std::size_t linear_iterations = result.mesh.linear_iterations;
     std::optional<Resizing_result> attempt_fallback;
     result = m.solve_to_extent(*m.make_solver(m.retry_options(attempt), contrast), scale,
                                attempt_fallback);
     result.solves += solves;
     result.mesh.solve_seconds += seconds;
+    result.mesh.linear_iterations += linear_iterations;
     result.retries_used = attempt;
     result.contrast = contrast;
     if (!fallback && attempt_fallback) {
@@ -858,6 +864,7 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
     m.log("the extent correction folds: the last fold-free solve is the result");
     fallback->solves = result.solves;
     fallback->mesh.solve_seconds = result.mesh.solve_seconds;
+    fallback->mesh.linear_iterations = result.mesh.linear_iterations;
     return *fallback;
   }
   if (result.mesh.inverted_tets > 0)

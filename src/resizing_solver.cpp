@@ -13,7 +13,8 @@
 // the coordinates (value_pc); L_r[c,c] is the rest map's, and the affine
 // part a_rc an extra unknown. A user region's motion (d_r, M_r) is given at
 // solve time, and M_r is the content target of its tetrahedra. So the
-// matrix is fixed and every global step is back-substitution.
+// matrix is fixed and every global step is back-substitution (or, with
+// PCG, iterations from the previous iterate).
 #include <CGAL/Content_aware_resizing_3/internal/eigen_conversions.h>
 #include <CGAL/Content_aware_resizing_3/mean_value_coordinates_3.h>
 #include <CGAL/Content_aware_resizing_3/resizing_solver.h>
@@ -21,10 +22,8 @@
 #include <tbb/parallel_for.h>
 
 #include <Eigen/Dense>
-#include <Eigen/SparseCholesky>
-#ifdef CAR3_HAS_CHOLMOD
-#include <Eigen/CholmodSupport>
-#endif
+
+#include "sparse_spd_solver.h"
 
 #include <algorithm>
 #include <chrono>
@@ -36,13 +35,8 @@ namespace Content_aware_resizing_3 {
 
 namespace {
 
-using Sparse = Eigen::SparseMatrix<double>;
+using Sparse = internal::Sparse_spd_solver::Matrix;
 using Triplets = std::vector<Eigen::Triplet<double>>;
-#ifdef CAR3_HAS_CHOLMOD
-using Factorization = Eigen::CholmodSupernodalLLT<Sparse>;
-#else
-using Factorization = Eigen::SimplicialLDLT<Sparse>;
-#endif
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -209,6 +203,7 @@ struct Resizing_solver::Impl {
     }
   }
   double factor_seconds = 0;
+  std::size_t precompute_iterations = 0;
 
   // per relation and pair, a value for the row of each axis
   using Symmetry_values = std::vector<std::vector<Eigen::Vector3d>>;
@@ -243,7 +238,7 @@ struct Resizing_solver::Impl {
     std::vector<std::int64_t> affine_unknown;  // per symmetry, -1 if fixed
     std::size_t unknowns = 0;                  // mesh vertices + affine parts
     Sparse free_fixed;                         // coupling of free to fixed unknowns
-    std::unique_ptr<Factorization> factor;
+    std::unique_ptr<internal::Sparse_spd_solver> solver;
 
     /// the entries of `full` (one per unknown) at the free ones
     Eigen::VectorXd free_part(const Eigen::VectorXd& full) const {
@@ -323,9 +318,10 @@ struct Resizing_solver::Impl {
   void build(const std::vector<double>& importance, double contrast,
              const std::vector<Symmetry_constraint>& symmetry_input);
   Eigen::VectorXd content_rhs(int c, const std::vector<Eigen::Matrix3d>& targets) const;
-  void global_step(const Vec3& scale, const std::vector<Region_motion>& motions,
-                   const std::vector<Eigen::Matrix3d>& targets, const Symmetry_values& symmetry,
-                   std::vector<Vec3>& x) const;
+  /// returns the conjugate-gradient iterations it took
+  std::size_t global_step(const Vec3& scale, const std::vector<Region_motion>& motions,
+                          const std::vector<Eigen::Matrix3d>& targets,
+                          const Symmetry_values& symmetry, std::vector<Vec3>& x) const;
 };
 
 void Resizing_solver::Impl::build(const std::vector<double>& importance, double contrast,
@@ -413,12 +409,10 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
     A.setFromTriplets(free_free.begin(), free_free.end());
     s.free_fixed.resize(int(s.free_unknowns.size()), int(s.fixed_vertices.size()));
     s.free_fixed.setFromTriplets(free_fixed.begin(), free_fixed.end());
-    s.factor = std::make_unique<Factorization>();
+    s.solver = internal::make_sparse_spd_solver(options);
     const auto tf = std::chrono::steady_clock::now();
-    s.factor->compute(A);
+    s.solver->compute(A);
     factor_seconds += seconds_since(tf);
-    if (s.factor->info() != Eigen::Success)
-      throw Resizing_failure("the resizing system could not be factorised (not positive definite)");
   }
   if (options.energy == Energy::similarity) precompute_first_step();
 }
@@ -572,12 +566,16 @@ void Resizing_solver::Impl::precompute_first_step() {
     const Eigen::VectorXd centre =
         Eigen::VectorXd::Constant(Eigen::Index(s.fixed_vertices.size()), mesh.box.center(c));
     const Eigen::VectorXd offset = face_values(c, mesh.box) - centre;
-    first_step[c].by_uniform_scale = s.factor->solve(s.free_part(content_rhs(c, identity)));
-    first_step[c].by_box_centre = s.factor->solve(Eigen::VectorXd(-(s.free_fixed * centre)));
+    auto solve = [&](const Eigen::VectorXd& b) {
+      Eigen::VectorXd x = s.solver->solve(b);
+      precompute_iterations += s.solver->iterations();
+      return x;
+    };
+    first_step[c].by_uniform_scale = solve(s.free_part(content_rhs(c, identity)));
+    first_step[c].by_box_centre = solve(-(s.free_fixed * centre));
     Eigen::VectorXd asymmetry = Eigen::VectorXd::Zero(Eigen::Index(s.unknowns));
     add_symmetry_rhs(c, rest_asymmetry, asymmetry);
-    first_step[c].by_box_scale =
-        s.factor->solve(Eigen::VectorXd(s.free_part(asymmetry) - s.free_fixed * offset));
+    first_step[c].by_box_scale = solve(s.free_part(asymmetry) - s.free_fixed * offset);
     // a region's rows are linear in its destination and in row c of its
     // linear part: one solve for each of the four
     for (std::size_t r = 0; r < regions.size(); ++r) {
@@ -593,7 +591,7 @@ void Resizing_solver::Impl::precompute_first_step() {
             if (tet_region[t] == std::int64_t(r))
               for (int k = 0; k < 4; ++k)
                 rhs(Eigen::Index(mesh.tets[t][k])) += content_weight[t] * gradients[t].grad[k](j);
-        Eigen::VectorXd solution = s.factor->solve(Eigen::VectorXd(s.free_part(rhs)));
+        Eigen::VectorXd solution = solve(s.free_part(rhs));
         if (j < 0) b.by_destination = std::move(solution);
         else b.by_linear[std::size_t(j)] = std::move(solution);
       }
@@ -636,11 +634,13 @@ Eigen::VectorXd Resizing_solver::Impl::content_rhs(
   return r;
 }
 
-void Resizing_solver::Impl::global_step(const Vec3& scale, const std::vector<Region_motion>& motions,
-                                        const std::vector<Eigen::Matrix3d>& targets,
-                                        const Symmetry_values& symmetry,
-                                        std::vector<Vec3>& x) const {
+std::size_t Resizing_solver::Impl::global_step(const Vec3& scale,
+                                               const std::vector<Region_motion>& motions,
+                                               const std::vector<Eigen::Matrix3d>& targets,
+                                               const Symmetry_values& symmetry,
+                                               std::vector<Vec3>& x) const {
   const Axis_box target_box = mesh.box.scaled(scale);
+  std::size_t iterations = 0;
   for (int c = 0; c < 3; ++c) {
     const Axis_system& s = axis[c];
     Eigen::VectorXd full = content_rhs(c, targets);
@@ -648,12 +648,20 @@ void Resizing_solver::Impl::global_step(const Vec3& scale, const std::vector<Reg
     if (!symmetry.empty()) add_symmetry_rhs(c, symmetry, full);
     const Eigen::VectorXd fixed = face_values(c, target_box);
     const Eigen::VectorXd rhs = s.free_part(full) - s.free_fixed * fixed;
-    const Eigen::VectorXd solution = s.factor->solve(rhs);
+    // PCG starts from the previous iterate; the symmetries' affine parts
+    // (not kept between steps) from 0
+    Eigen::VectorXd guess = Eigen::VectorXd::Zero(rhs.size());
+    if (options.pcg_warm_start)
+      for (std::size_t i = 0; i < s.free_unknowns.size(); ++i)
+        if (s.free_unknowns[i] < x.size()) guess(Eigen::Index(i)) = x[s.free_unknowns[i]][c];
+    const Eigen::VectorXd solution = s.solver->solve(rhs, guess);
+    iterations += s.solver->iterations();
     for (std::size_t i = 0; i < s.free_unknowns.size(); ++i)
       if (s.free_unknowns[i] < x.size()) x[s.free_unknowns[i]][c] = solution(Eigen::Index(i));
     for (std::size_t f = 0; f < s.fixed_vertices.size(); ++f)
       x[s.fixed_vertices[f]][c] = fixed(Eigen::Index(f));
   }
+  return iterations;
 }
 
 Resizing_solver::Resizing_solver(const Protective_mesh& mesh, const std::vector<double>& importance,
@@ -666,6 +674,8 @@ Resizing_solver::Resizing_solver(const Protective_mesh& mesh, const std::vector<
   if (!(contrast >= 1)) throw Input_error("contrast must be at least 1");
   if (options.steps < 1 || options.iterations < 1)
     throw Input_error("steps and iterations must be at least 1");
+  if (!(options.pcg_tolerance > 0 && options.pcg_tolerance < 1) || options.pcg_max_iterations < 1)
+    throw Input_error("the PCG tolerance must lie in (0, 1), with at least one iteration");
   m_impl->mesh = mesh;
   m_impl->options = options;
   for (const Region_constraint& k : regions) {
@@ -695,12 +705,10 @@ void Resizing_solver::set_schedule(int steps, int iterations, bool rotations) {
 
 double Resizing_solver::factor_seconds() const { return m_impl->factor_seconds; }
 
-const char* Resizing_solver::factorization_name() {
-#ifdef CAR3_HAS_CHOLMOD
-  return "CHOLMOD supernodal LLT";
-#else
-  return "Eigen SimplicialLDLT";
-#endif
+std::size_t Resizing_solver::precompute_iterations() const { return m_impl->precompute_iterations; }
+
+const char* Resizing_solver::factorization_name() const {
+  return linear_solver_name(m_impl->options.linear_solver);
 }
 
 Solve_result Resizing_solver::solve(const Vec3& scale,
@@ -715,7 +723,8 @@ Solve_result Resizing_solver::solve(const Vec3& scale,
   const double smallest_scale = 1e-2 * std::min({scale[0], scale[1], scale[2]});
 
   if (m.options.energy == Energy::paper) {
-    m.global_step(scale, motions, {}, m.scaled_rest_asymmetry(scale), x);
+    result.linear_iterations +=
+        m.global_step(scale, motions, {}, m.scaled_rest_asymmetry(scale), x);
   } else {
     std::vector<Eigen::Matrix3d> targets(m.mesh.tets.size());
     for (int step = 1; step <= m.options.steps; ++step) {
@@ -740,7 +749,8 @@ Solve_result Resizing_solver::solve(const Vec3& scale,
           std::vector<Vec3> naive = x;
           for (Vec3& p : naive)
             for (int c = 0; c < 3; ++c) p[c] = box.center(c) + s[c] * (p[c] - m.mesh.box.center(c));
-          m.global_step(s, step_motions, targets, m.symmetry_values(naive, s), x);
+          result.linear_iterations +=
+              m.global_step(s, step_motions, targets, m.symmetry_values(naive, s), x);
           continue;
         }
         tbb::parallel_for(std::size_t(0), m.mesh.tets.size(), [&](std::size_t t) {
@@ -748,7 +758,8 @@ Solve_result Resizing_solver::solve(const Vec3& scale,
                                           m.options.rotations, smallest_scale);
         });
         m.set_region_targets(step_motions, targets);
-        m.global_step(s, step_motions, targets, m.symmetry_values(x, s), x);
+        result.linear_iterations +=
+            m.global_step(s, step_motions, targets, m.symmetry_values(x, s), x);
       }
     }
   }

@@ -19,6 +19,9 @@ target_link_libraries(car_tests PRIVATE content_aware_resizing_3 car_tools GTest
 target_compile_definitions(car_tests PRIVATE
   CAR3_CGAL_DATA_ARCHIVE="${CAR3_CGAL_DATA_ARCHIVE}"
   CAR3_TEST_TMP_DIR="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+if(CAR3_HAS_CHOLMOD)
+  target_compile_definitions(car_tests PRIVATE CAR3_HAS_CHOLMOD)
+endif()
 gtest_discover_tests(car_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The command-line contract, exercised through the real executables.

@@ -40,6 +40,9 @@ check "paper energy runs" test $? -eq 0
 check "same number of vertex lines" test "$(head -2 paper.off | tail -1)" = "$(head -2 barbell.off | tail -1)"
 check "faces kept exactly" cmp -s <(tail -n 6896 paper.off) <(tail -n 6896 barbell.off)
 check "report has importance.ply" grep -q "property float importance" rep/importance.ply
+"$CAR_RESIZE" barbell.off -o pcg.off --scale 1.5 1 1 --linear-solver pcg --tets 5000 --report pcgrep --quiet
+check "pcg runs" test $? -eq 0
+check "pcg reported" grep -q '"factorization": "Eigen ConjugateGradient' pcgrep/report.json
 
 # --- the user's symmetries, without detection
 "$CAR_RESIZE" barbell.off -o sym.off --scale 1.5 1 1 "${spheres[@]}" --tets 8000 --symmetry none \
@@ -106,6 +109,7 @@ bad "ids missing file"  barbell.off -o out.off --scale 1 1 1 --important ids:not
 bad "bad contrast"      barbell.off -o out.off --scale 1 1 1 --contrast 0.5
 bad "bad tets"          barbell.off -o out.off --scale 1 1 1 --tets 12.5
 bad "bad energy"        barbell.off -o out.off --scale 1 1 1 --energy magic
+bad "bad linear solver" barbell.off -o out.off --scale 1 1 1 --linear-solver magic
 bad "unknown out ext"   barbell.off -o out.xyz --scale 1 1 1
 bad "bad importance"    barbell.off -o out.off --scale 1 1 1 --importance magic
 bad "user, no region"   barbell.off -o out.off --scale 1 1 1 --importance user

@@ -191,6 +191,90 @@ TEST_F(Barbell, RotationAwareLocalGlobalIterationsProtectAsWell) {
   EXPECT_EQ(m.flipped, 0u);
 }
 
+// 3 iterations x 2 steps: the first global step is precomputed, the other
+// five solve with PCG warm-started from the previous iterate; a reflection
+// in the symmetry term adds an affine unknown, which starts from 0.
+TEST_F(Barbell, TheLinearSolversAgreeAndTheWarmStartSavesIterations) {
+  const CAR::Protective_mesh& mesh = resizer->protective_mesh();
+  CAR::Symmetry_constraint mirror;  // about x = 0, the left half's points
+  std::vector<CAR::Vec3> ends;
+  for (const CAR::Vec3& p : scene->soup.points)
+    if (p[0] < -0.5) {
+      ends.push_back(p);
+      ends.push_back({-p[0], p[1], p[2]});
+    }
+  const CAR::Embedding e = CAR::embed_points(mesh, CAR::tet_neighbors(mesh.tets), ends);
+  for (std::size_t i = 0; i < ends.size(); i += 2)
+    mirror.pairs.push_back({CAR::Embedded_point{mesh.tets[e.tet[i]], e.weights[i]},
+                            CAR::Embedded_point{mesh.tets[e.tet[i + 1]], e.weights[i + 1]}});
+  auto solve = [&](CAR::Linear_solver linear_solver, bool warm_start) {
+    CAR::Solver_options options;
+    options.iterations = 3;
+    options.steps = 2;
+    options.linear_solver = linear_solver;
+    options.pcg_warm_start = warm_start;
+    const CAR::Resizing_solver solver(mesh, resizer->mesh_importance(), 1000, {}, options,
+                                      {mirror});
+    EXPECT_STREQ(solver.factorization_name(), CAR::linear_solver_name(linear_solver));
+    EXPECT_EQ(solver.precompute_iterations() > 0, linear_solver == CAR::Linear_solver::pcg);
+    return solver.solve({1.5, 1.2, 1}, {});
+  };
+  const CAR::Solve_result ldlt = solve(CAR::Linear_solver::simplicial_ldlt, true);
+  const CAR::Solve_result warm = solve(CAR::Linear_solver::pcg, true);
+  const CAR::Solve_result cold = solve(CAR::Linear_solver::pcg, false);
+  std::vector<CAR::Solve_result> others{warm, cold};
+  if (CAR::default_linear_solver() == CAR::Linear_solver::cholmod)
+    others.push_back(solve(CAR::Linear_solver::cholmod, true));
+  EXPECT_EQ(ldlt.linear_iterations, 0u);
+  RecordProperty("pcg_iterations_warm", std::to_string(warm.linear_iterations));
+  RecordProperty("pcg_iterations_cold", std::to_string(cold.linear_iterations));
+  EXPECT_LT(warm.linear_iterations, cold.linear_iterations);
+  // Measured: PCG (relative residual 1e-10) 7e-11 of the diagonal from
+  // SimplicialLDLT, CHOLMOD 2e-11; PCG at 1e-6, which DESIGN.md found
+  // visibly wrong, 2e-5 warm and 3e-7 cold. So 1e-6 leaves a wide margin
+  // for rounding and conditioning, and still fails the loose warm solve.
+  const double d = mesh.box.diagonal();
+  for (const CAR::Solve_result& r : others) {
+    double difference = 0;
+    for (std::size_t v = 0; v < mesh.points.size(); ++v)
+      for (int a = 0; a < 3; ++a)
+        difference = std::max(difference, std::abs(r.positions[v][a] - ldlt.positions[v][a]));
+    EXPECT_LT(difference, 1e-6 * d);
+    EXPECT_EQ(r.inverted_tets, 0u);
+  }
+}
+
+TEST_F(Barbell, APcgShortOfItsToleranceIsAFailureNotAResult) {
+  CAR::Solver_options options;
+  options.linear_solver = CAR::Linear_solver::pcg;
+  options.pcg_max_iterations = 3;
+  EXPECT_THROW(CAR::Resizing_solver(resizer->protective_mesh(), resizer->mesh_importance(), 1000,
+                                    {}, options),
+               CAR::Resizing_failure);
+  options.pcg_tolerance = 0;
+  EXPECT_THROW(CAR::Resizing_solver(resizer->protective_mesh(), resizer->mesh_importance(), 1000,
+                                    {}, options),
+               CAR::Input_error);
+}
+
+TEST_F(Barbell, CholmodIsTheDefaultWhereBuiltWithItAndNeverSubstituted) {
+  CAR::Solver_options options;
+#ifdef CAR3_HAS_CHOLMOD
+  EXPECT_EQ(options.linear_solver, CAR::Linear_solver::cholmod);
+  EXPECT_NO_THROW(CAR::validate_linear_solver(CAR::Linear_solver::cholmod));
+#else
+  EXPECT_EQ(options.linear_solver, CAR::Linear_solver::simplicial_ldlt);
+  options.linear_solver = CAR::Linear_solver::cholmod;
+  EXPECT_THROW(CAR::Resizing_solver(resizer->protective_mesh(), resizer->mesh_importance(), 1000,
+                                    {}, options),
+               CAR::Input_error);
+  CAR::Resizing_options resizing;
+  resizing.solver = options;
+  EXPECT_THROW(CAR::Model_resizer(scene->soup.points, *triangles, *importance, resizing),
+               CAR::Input_error);
+#endif
+}
+
 TEST_F(Barbell, BadTargetsAreRefused) {
   for (const CAR::Vec3 s : {CAR::Vec3{0, 1, 1}, CAR::Vec3{-1, 1, 1}, CAR::Vec3{1, NAN, 1},
                             CAR::Vec3{1, 1, INFINITY}, CAR::Vec3{1, 1, 1e4}})

@@ -509,7 +509,8 @@ int run(const CAR::cli::Options& o) {
         "solver",
         Json::object()
             .set("energy", options.solver.energy == CAR::Energy::paper ? "paper" : "similarity")
-            .set("factorization", CAR::Resizing_solver::factorization_name())
+            .set("factorization", CAR::linear_solver_name(options.solver.linear_solver))
+            .set("linear_iterations", result.mesh.linear_iterations)
             .set("contrast", options.contrast)
             .set("transfer", transfer_name(options.transfer))
             .set("exterior_importance", options.exterior_importance)

@@ -262,6 +262,17 @@ Options parse_command_line(int argc, const char* const* argv) {
         o.resizing.solver.energy = Energy::paper;
       else
         throw Input_error("--energy: '" + e + "' (expected similarity or paper)");
+    } else if (arg == "--linear-solver") {
+      const std::string l = value(i, arg);
+      if (l == "cholmod")
+        o.resizing.solver.linear_solver = Linear_solver::cholmod;
+      else if (l == "ldlt")
+        o.resizing.solver.linear_solver = Linear_solver::simplicial_ldlt;
+      else if (l == "pcg")
+        o.resizing.solver.linear_solver = Linear_solver::pcg;
+      else
+        throw Input_error("--linear-solver: '" + l + "' (expected cholmod, ldlt or pcg)");
+      validate_linear_solver(o.resizing.solver.linear_solver);
     } else if (arg == "--report") {
       o.report_dir = value(i, arg);
     } else if (arg == "--threads") {
@@ -371,6 +382,11 @@ options:
   --rotations        fit rotations in the local step (for parts that turn)
   --energy E         similarity (default) or paper (the paper's literal
                      energy, which reproduces naive scaling)
+  --linear-solver L  how the linear systems are solved: cholmod (the
+                     default where built with CHOLMOD), ldlt (Eigen's
+                     SimplicialLDLT, the default otherwise) or pcg (conjugate
+                     gradients with incomplete Cholesky, relative residual
+                     1e-10, warm-started; bench/RESULTS.md compares them)
   --report DIR       write DIR/report.json (sizes, timings, quality,
                      symmetries) and
                      DIR/importance.ply (per-vertex importance, saliency,

@@ -29,6 +29,37 @@ enum class Energy {
 };
 
 /// \ingroup PkgContentAwareResizing3Ref
+/// How the global step solves its sparse symmetric positive definite system
+/// (one per coordinate, the matrix fixed, a new right-hand side per solve).
+/// On the barbell all three agree within 1e-10 of the diagonal, and
+/// bench/RESULTS.md measures PCG with the shortest setup, the factorisations
+/// with the fastest iterations, and SimplicialLDLT factoring 3.5x slower than
+/// CHOLMOD at 140k tets.
+enum class Linear_solver {
+  /// CHOLMOD's supernodal Cholesky factorisation (METIS ordering); only in
+  /// builds with CHOLMOD, where it is the default
+  cholmod,
+  /// Eigen's SimplicialLDLT factorisation (AMD ordering): the default
+  /// without CHOLMOD
+  simplicial_ldlt,
+  /// Eigen's conjugate gradients preconditioned by an incomplete Cholesky
+  /// factorisation (the paper's solver), warm-started from the previous
+  /// iterate: no fill-in, but iterations in every solve
+  pcg
+};
+
+/// the back end `Solver_options` uses unless told: `cholmod` in builds with
+/// CHOLMOD, `simplicial_ldlt` otherwise
+Linear_solver default_linear_solver();
+
+/// throws `Input_error` if this build lacks `solver` (CHOLMOD without
+/// CHOLMOD): no other back end is silently substituted
+void validate_linear_solver(Linear_solver solver);
+
+/// the name of a back end, for logs and reports
+const char* linear_solver_name(Linear_solver solver);
+
+/// \ingroup PkgContentAwareResizing3Ref
 /// Solver parameters.
 struct Solver_options {
   Energy energy = Energy::similarity;
@@ -48,6 +79,16 @@ struct Solver_options {
   /// paper's kappa1, Eq. 3): 1 weighs the local deformation gradients at the
   /// pairs like their positions' spread about their centroid
   double frame_alignment = 1;
+  /// how the global step solves its linear systems
+  Linear_solver linear_solver = default_linear_solver();
+  /// `pcg` only: relative residual |b - A x| / |b| every solve must reach
+  /// (DESIGN.md: 1e-6 is visibly wrong); a solve that does not reach it
+  /// within `pcg_max_iterations` throws `Resizing_failure`
+  double pcg_tolerance = 1e-10;
+  int pcg_max_iterations = 10000;  ///< per solve
+  /// `pcg` only: start every global step from the previous iterate (false:
+  /// from 0, for measuring what the warm start saves)
+  bool pcg_warm_start = true;
 };
 
 /// A point located in the protective mesh: the vertices of its tetrahedron
@@ -112,22 +153,30 @@ struct Solve_result {
   double min_det_J = 0;         ///< smallest det of a tetrahedron's deformation gradient
   std::size_t inverted_tets = 0;  ///< tetrahedra with det J <= 0
   double solve_seconds = 0;
+  /// conjugate-gradient iterations of the solve's linear systems, all
+  /// coordinates and global steps (0 for the direct solvers)
+  std::size_t linear_iterations = 0;
 };
 
 /// \ingroup PkgContentAwareResizing3Ref
 /// @brief the global step of the resizing, prefactored: one sparse Cholesky
-/// factorisation per coordinate, reused by every iteration, every
+/// factorisation (or incomplete Cholesky preconditioner, for
+/// `Linear_solver::pcg`) per coordinate, reused by every iteration, every
 /// progressive step and every new target.
 ///
 /// What the factorisation depends on: the mesh, the importance and contrast,
 /// the options' energy and smoothness, the regions (their points,
 /// tetrahedra and weights) and the symmetry relations (pairs, weights, and
 /// the rest transformations' linear parts). A new target scale or new
-/// region motions only back-substitute; anything else needs a new solver.
+/// region motions only back-substitute (PCG: iterate); anything else needs
+/// a new solver.
 class Resizing_solver {
  public:
   /// `importance` holds a value in [0,1] per mesh vertex; a tetrahedron's
   /// content weight is 1 + (contrast - 1) x (mean importance of its vertices).
+  /// Throws `Input_error` for bad options (`validate_linear_solver()`) and
+  /// `Resizing_failure` if the system is not positive definite or PCG does
+  /// not converge on the precomputed first step.
   Resizing_solver(const Protective_mesh& mesh, const std::vector<double>& importance,
                   double contrast, std::vector<Region_constraint> regions,
                   const Solver_options& options,
@@ -138,16 +187,21 @@ class Resizing_solver {
 
   /// deforms the mesh so its box becomes `mesh.box.scaled(scale)`;
   /// `motions[k]` is where region k goes (one per region). Progressive
-  /// steps ramp each motion from rest (the rotation by its angle).
+  /// steps ramp each motion from rest (the rotation by its angle). Throws
+  /// `Resizing_failure` if PCG does not converge.
   Solve_result solve(const Vec3& scale, const std::vector<Region_motion>& motions = {}) const;
 
   /// changes how `solve()` iterates: the options' `steps`, `iterations` and
   /// `rotations`, which the factorisation does not depend on
   void set_schedule(int steps, int iterations, bool rotations);
 
+  /// time the three factorisations (or preconditioners) took
   double factor_seconds() const;
-  /// name of the sparse factorisation in use ("CHOLMOD" or "Eigen SimplicialLDLT")
-  static const char* factorization_name();
+  /// conjugate-gradient iterations of the precomputed first step (0 for the
+  /// direct solvers)
+  std::size_t precompute_iterations() const;
+  /// name of the linear solver in use, `linear_solver_name()` of the options'
+  const char* factorization_name() const;
 
  private:
   struct Impl;

@@ -1,0 +1,46 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The back ends of `Linear_solver` behind one interface, so that the global
+// step picks one at run time; CHOLMOD's headers stay in one translation unit.
+
+#ifndef CAR3_SPARSE_SPD_SOLVER_H
+#define CAR3_SPARSE_SPD_SOLVER_H
+
+#include <CGAL/Content_aware_resizing_3/resizing_solver.h>
+
+#include <Eigen/SparseCore>
+#include <memory>
+
+namespace CGAL {
+namespace Content_aware_resizing_3 {
+namespace internal {
+
+/// Solves A x = b for one sparse symmetric positive definite A (both
+/// triangles stored) and many b.
+class Sparse_spd_solver {
+ public:
+  using Matrix = Eigen::SparseMatrix<double>;
+  virtual ~Sparse_spd_solver() = default;
+  /// factorises A (PCG: its preconditioner, and keeps a copy of A); throws
+  /// `Resizing_failure` if A is not positive definite
+  virtual void compute(const Matrix& A) = 0;
+  /// x with A x = b, iterations from `guess` (the direct solvers ignore it);
+  /// throws `Resizing_failure` if PCG does not converge
+  virtual Eigen::VectorXd solve(const Eigen::VectorXd& b, const Eigen::VectorXd& guess) const = 0;
+  /// x with A x = b, iterations from 0
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const {
+    return solve(b, Eigen::VectorXd::Zero(b.size()));
+  }
+  /// conjugate-gradient iterations of the last solve (0 for direct solvers)
+  virtual std::size_t iterations() const { return 0; }
+};
+
+/// the back end `options.linear_solver`; throws `Input_error` if this build lacks it
+std::unique_ptr<Sparse_spd_solver> make_sparse_spd_solver(const Solver_options& options);
+
+}  // namespace internal
+}  // namespace Content_aware_resizing_3
+}  // namespace CGAL
+
+#endif
