@@ -341,6 +341,16 @@ struct Model_resizer::Impl {
   std::vector<std::array<std::int64_t, 4>> neighbors;
   // of the model's points and samples on its large faces, and of its points
   Embedding sample_embedding, embedding;
+  // The model as the samples were drawn on it: a continued resizer's model
+  // has moved, and sampling it again would give other samples (their number
+  // follows the triangles' sizes), not the embedded ones.
+  std::vector<Vec3> sampled_points;
+  double sampled_spacing = 0;
+  Polygon_soup sampled_soup() const {
+    Polygon_soup soup{sampled_points, {}};
+    for (const auto& t : triangles) soup.polygons.push_back({t[0], t[1], t[2]});
+    return soup;
+  }
   std::vector<double> mesh_importance;
   std::vector<Symmetry_constraint> symmetry_constraints;
   std::vector<Symmetry_use> symmetry_uses;
@@ -463,9 +473,9 @@ void Model_resizer::Impl::prepare_relations() {
 
 void Model_resizer::Impl::build_mesh() {
   const double diagonal = model_box.diagonal();
-  Polygon_soup soup{points, {}};
-  for (const auto& t : triangles) soup.polygons.push_back({t[0], t[1], t[2]});
-  const Importance_samples samples = sample_importance(soup, importance, sample_spacing * diagonal);
+  sampled_points = points;
+  sampled_spacing = sample_spacing * diagonal;
+  const Importance_samples samples = sample_importance(sampled_soup(), importance, sampled_spacing);
 
   log("protective mesh");
   auto t0 = std::chrono::steady_clock::now();
@@ -486,11 +496,9 @@ void Model_resizer::Impl::build_mesh() {
 void Model_resizer::Impl::transfer() {
   const auto t0 = std::chrono::steady_clock::now();
   const double diagonal = model_box.diagonal();
-  Polygon_soup soup{points, {}};
-  for (const auto& t : triangles) soup.polygons.push_back({t[0], t[1], t[2]});
-  // the samples' places do not depend on the importance: only their values
+  // the samples as they were drawn, with the values of this importance
   const std::vector<double> sample_values =
-      sample_importance(soup, importance, sample_spacing * diagonal).importance;
+      sample_importance(sampled_soup(), importance, sampled_spacing).importance;
   if (options.transfer == Importance_transfer::neighbourhood) {
     mesh_importance = transfer_importance(mesh, sample_embedding, sample_values);
   } else {
@@ -745,6 +753,8 @@ Model_resizer Model_resizer::continued(const Resizing_result& result,
   }
   n.neighbors = m.neighbors;
   n.sample_embedding = m.sample_embedding;
+  n.sampled_points = m.sampled_points;
+  n.sampled_spacing = m.sampled_spacing;
   n.embedding = m.embedding;
   // the relations, their pairs moved with the space and the maps refitted
   for (const Symmetry_relation& r : m.symmetries) {

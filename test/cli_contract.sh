@@ -68,6 +68,55 @@ check "importance.ply has colours" grep -q "property uchar red" ana/importance.p
 "$CAR_RESIZE" --help >help.txt
 check "help" grep -q "usage: car_resize" help.txt
 
+# --- user control: a turned wheel, repeated resizing, a scene in several files
+"$CAR_SCENE" car car.off --important-ids wheels.txt >/dev/null || exit 1
+wheel=box:-0.9,0.452,0,-0.4,0.7,0.5  # the rear left wheel, not the body beside it
+"$CAR_RESIZE" car.off -o car_turned.off --scale 1.4 1 1 --important ids:wheels.txt \
+  --rotate "$wheel" 0,1,0,20 --tets 15000 --report turnrep --quiet 2>err.txt
+check "rotate runs: $(cat err.txt)" test $? -eq 0
+check "rotation reported" grep -q '"option": "--rotate"' turnrep/report.json
+number() {  # number KEY FILE: the first value of "KEY" in a report
+  grep -o "\"$1\": [-0-9.e+]*" "$2" | head -1 | cut -d' ' -f2
+}
+below() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a < b) }'; }
+check "turned within 1 degree ($(number angle_error_deg turnrep/report.json))" \
+  below "$(number angle_error_deg turnrep/report.json)" 1
+check "turned in place, within 1% ($(number centroid_error turnrep/report.json))" \
+  below "$(number centroid_error turnrep/report.json)" 0.01
+"$CAR_RESIZE" barbell.off -o steps.off --scale 1 0.8 1 --pin sphere:1,0,0.45,0.36 \
+  --then 1 1 1.3 "${spheres[@]}" --tets 8000 --report steprep --quiet 2>err.txt
+check "two steps run: $(cat err.txt)" test $? -eq 0
+check "two steps reported" test "$(grep -c '"solves"' steprep/report.json)" -eq 2
+extent=$(grep -o '"bbox_error": \[[^]]*\]' steprep/report.json | tr -d '[],' | cut -d' ' -f2-)
+for e in $extent; do check "both steps' extent within 1% ($e)" below "$e" 0.01; done
+check "pin of step 1 reported" grep -q '"option": "--pin"' steprep/report.json
+
+"$CAR_SCENE" table_vase tv.off --parts tvparts >/dev/null || exit 1
+parts=(tvparts/table_top.off tvparts/leg_front_left.off tvparts/leg_front_right.off
+       tvparts/leg_rear_left.off tvparts/leg_rear_right.off tvparts/vase.off)
+cp tv.off tv_copy.off
+mkdir -p tvout
+"$CAR_RESIZE" "${parts[@]}" -o tvout --scale 1.5 1 1 --tets 8000 --also tv_copy.off --quiet 2>err.txt
+check "scene in several files runs: $(cat err.txt)" test $? -eq 0
+for p in "${parts[@]}" tv_copy.off; do check "$(basename "$p") written" test -s "tvout/$(basename "$p")"; done
+"$CAR_RESIZE" tv.off -o tv_whole.off --scale 1.5 1 1 --tets 8000 --quiet
+vertices() { awk 'NR == 2 { n = $1; next } NR > 2 && NF > 0 && k < n { print; ++k }' "$1"; }
+max_difference() {  # the largest coordinate difference of two vertex lists
+  paste -d' ' "$1" "$2" | awk '{ for (i = 1; i <= 3; ++i) { d = $i - $(i + 3); if (d < 0) d = -d;
+                                  if (d > m) m = d } } END { print m + 0 }'
+}
+for p in "${parts[@]}"; do vertices "tvout/$(basename "$p")"; done > from_parts.txt
+vertices tv_whole.off > from_whole.txt
+check "parts have the vertices of the whole" test "$(wc -l <from_parts.txt)" -eq "$(wc -l <from_whole.txt)"
+# Mesh_3 differs slightly from process to process, so the two runs agree to
+# about its effect, not bit for bit
+check "parts resize as the whole ($(max_difference from_parts.txt from_whole.txt))" \
+  below "$(max_difference from_parts.txt from_whole.txt)" 0.005
+vertices tvout/tv_copy.off > carried.txt
+check "the carried copy moved exactly as the model ($(max_difference carried.txt from_parts.txt))" \
+  below "$(max_difference carried.txt from_parts.txt)" 1e-9
+check "inputs unchanged" cmp -s tv.off tv_copy.off
+
 # --- bad input: exit 2, one line on stderr, no output file
 printf 'OFF\n3 1 0\n0 0 0\n1 0 nan\n0 1 0\n3 0 1 2\n' > nan.off
 : > empty.off
@@ -142,6 +191,37 @@ check "report would overwrite the input: exit 2" test $? -eq 2
 check "report would overwrite the input: one line" test "$(wc -l <err.txt)" -eq 1
 check "report would overwrite the input: input unchanged" cmp -s clobber/importance.ply importance.orig
 bad "missing out dir"   barbell.off -o nodir/out.off --scale 1 1 1
+bad "then before scale"  barbell.off -o out.off --then 1 1 1 --scale 1 1 1
+bad "then, 2 numbers"    barbell.off -o out.off --scale 1 1 1 --then 1 1
+bad "then zero"          barbell.off -o out.off --scale 1 1 1 --then 1 0 1
+bad "scale twice"        barbell.off -o out.off --scale 1 1 1 --scale 1 1 1
+bad "rotate zero axis"   barbell.off -o out.off --scale 1 1 1 --rotate component:1 0,0,0,10
+bad "rotate 3 numbers"   barbell.off -o out.off --scale 1 1 1 --rotate component:1 0,0,1
+bad "translate, empty region" barbell.off -o out.off --scale 1 1 1 --translate sphere:50,50,50,1 0,0,1
+bad "scale-region zero"  barbell.off -o out.off --scale 1 1 1 --scale-region component:1 0
+bad "pin, no spec"       barbell.off -o out.off --scale 1 1 1 --pin
+bad "overlapping targets" barbell.off -o out.off --scale 1 1 1 --tets 2000 --pin component:1 \
+  --translate component:1 0,0,0.1
+bad "bad region weight"  barbell.off -o out.off --scale 1 1 1 --pin component:1 --region-weight 0
+bad "analyze with a target" barbell.off --analyze --report r4 --pin component:1
+bad "two inputs, -o a file" barbell.off tv.off -o out.off --scale 1 1 1
+bad "also, -o a file"    barbell.off -o out.off --scale 1 1 1 --also tv.off
+bad "two inputs, no folder" barbell.off tv.off -o nofolder --scale 1 1 1
+# several outputs: nothing at all is written to the folder on failure
+mkdir -p outdir sub && cp barbell.off sub/barbell.off
+printf 'OFF\n3 1 0\n100 100 100\n101 100 100\n100 101 100\n3 0 1 2\n' > far.off
+bad_folder() {  # bad_folder NAME ARGS...
+  local name=$1; shift
+  "$CAR_RESIZE" "$@" --quiet >/dev/null 2>err.txt
+  local rc=$?
+  check "$name: exit 2 (got $rc)" test $rc -eq 2
+  check "$name: one line" test "$(wc -l <err.txt)" -eq 1
+  check "$name: nothing written" test -z "$(ls -A outdir)"
+}
+bad_folder "also missing"       barbell.off -o outdir --scale 1 1 1 --also missing.off
+bad_folder "two inputs, one name" barbell.off sub/barbell.off -o outdir --scale 1 1 1
+bad_folder "also outside the box" barbell.off -o outdir --scale 1.2 1 1 --tets 2000 --also far.off
+bad_folder "an input as output" outdir/../barbell.off -o . --scale 1 1 1 --also tv.off
 # --- no valid result: a fold that survives every retry exits 1, writes nothing
 rm -f out.off
 "$CAR_RESIZE" barbell.off -o out.off --scale 0.05 20 1 "${spheres[@]}" --contrast 1000000 \

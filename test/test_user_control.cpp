@@ -92,72 +92,72 @@ struct Prepared {
   }
 };
 
-class UserControl : public ::testing::Test {
+// One prepared scene per suite (each test runs in its own process under
+// ctest, so a suite builds only the scene it needs); every test starts
+// without region targets.
+template <bool car_scene>
+class Prepared_scene : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    car = new Prepared(CAR::make_car(), true);
-    barbell = new Prepared(CAR::make_barbell(), false);
+    scene = new Prepared(car_scene ? CAR::make_car() : CAR::make_barbell(), car_scene);
   }
-  static void TearDownTestSuite() {
-    delete car;
-    delete barbell;
-  }
-  // every test starts without region targets
-  void SetUp() override {
-    car->resizer->set_region_targets({});
-    barbell->resizer->set_region_targets({});
-  }
-  static Prepared* car;
-  static Prepared* barbell;
+  static void TearDownTestSuite() { delete scene; }
+  void SetUp() override { scene->resizer->set_region_targets({}); }
+  static Prepared* scene;
 };
-Prepared* UserControl::car = nullptr;
-Prepared* UserControl::barbell = nullptr;
+template <bool car_scene>
+Prepared* Prepared_scene<car_scene>::scene = nullptr;
+// the car with its detected symmetries, the barbell without
+using CarControl = Prepared_scene<true>;
+using BarbellControl = Prepared_scene<false>;
 
 }  // namespace
 
 // The paper's Fig. 12: one wheel turned on request, about its axle and
 // steered, while the symmetry term keeps the other wheels congruent.
-TEST_F(UserControl, ATurnedWheelLandsWhereAskedAndTheOtherWheelsStayCongruent) {
+TEST_F(CarControl, ATurnedWheelLandsWhereAskedAndTheOtherWheelsStayCongruent) {
   const CAR::Vec3 scale{1.4, 1, 1};
   const std::vector<std::string> others{"wheel_front_left", "wheel_front_right",
                                         "wheel_rear_right"};
   for (const auto& [axis, degrees] : {std::pair<int, double>{1, 20}, {2, 10}}) {
     CAR::Region_target turn;
-    turn.points = car->part("wheel_rear_left");
+    turn.points = scene->part("wheel_rear_left");
     turn.rotation = rotation(axis, degrees);
-    car->resizer->set_region_targets({turn});
-    const CAR::Resizing_result r = car->resizer->resize(scale);
+    scene->resizer->set_region_targets({turn});
+    const CAR::Resizing_result r = scene->resizer->resize(scale);
     const std::string name = "axis " + std::to_string(axis);
     EXPECT_EQ(r.mesh.inverted_tets, 0u) << name;
     const CAR::Region_target_error e =
-        CAR::region_target_error(car->scene.soup.points, r.points, turn, scale);
+        CAR::region_target_error(scene->scene.soup.points, r.points, turn, scale);
     RecordProperty(name + "_centroid_error", std::to_string(e.centroid));
     RecordProperty(name + "_angle_error_deg", std::to_string(e.angle_deg));
     RecordProperty(name + "_retries", std::to_string(r.retries_used));
     EXPECT_LE(e.centroid, 0.01) << name;
     EXPECT_LE(e.angle_deg, 1.0) << name;
     for (std::size_t i = 0; i < others.size(); ++i) {
-      EXPECT_LT(CAR::part_shape_error(car->scene.soup.points, r.points, car->part(others[i])), 1e-3)
+      EXPECT_LT(CAR::part_shape_error(scene->scene.soup.points, r.points, scene->part(others[i])),
+                1e-3)
           << name << " " << others[i];
       for (std::size_t j = i + 1; j < others.size(); ++j)
-        EXPECT_LT(congruence_residual(r.points, car->part(others[i]), car->part(others[j])), 1e-3)
+        EXPECT_LT(congruence_residual(r.points, scene->part(others[i]), scene->part(others[j])),
+                  1e-3)
             << name << " " << others[i] << " " << others[j];
     }
   }
-  car->resizer->set_region_targets({});
+  scene->resizer->set_region_targets({});
 }
 
-TEST_F(UserControl, TranslatedScaledAndPinnedRegionsEndWhereAsked) {
+TEST_F(BarbellControl, TranslatedScaledAndPinnedRegionsEndWhereAsked) {
   const CAR::Vec3 scale{1.5, 1, 1};
   CAR::Region_target lift, grow;
-  lift.points = barbell->part("right_sphere");
+  lift.points = scene->part("right_sphere");
   lift.translation = {0, 0, 0.1};  // 3% of the diagonal
-  grow.points = barbell->part("left_sphere");
+  grow.points = scene->part("left_sphere");
   grow.scale = 1.15;  // 1.3 pushes it through the mat, which folds
-  barbell->resizer->set_region_targets({lift, grow});
-  CAR::Resizing_result r = barbell->resizer->resize(scale);
+  scene->resizer->set_region_targets({lift, grow});
+  CAR::Resizing_result r = scene->resizer->resize(scale);
   EXPECT_EQ(r.mesh.inverted_tets, 0u);
-  const auto& before = barbell->scene.soup.points;
+  const auto& before = scene->scene.soup.points;
   for (const CAR::Region_target& t : {lift, grow}) {
     const auto e = CAR::region_target_error(before, r.points, t, scale);
     EXPECT_LE(e.centroid, 0.01);
@@ -166,10 +166,10 @@ TEST_F(UserControl, TranslatedScaledAndPinnedRegionsEndWhereAsked) {
   }
 
   CAR::Region_target pin_left, pin_right;
-  pin_left.points = barbell->part("left_sphere");
-  pin_right.points = barbell->part("right_sphere");
-  barbell->resizer->set_region_targets({pin_left, pin_right});
-  r = barbell->resizer->resize(scale);
+  pin_left.points = scene->part("left_sphere");
+  pin_right.points = scene->part("right_sphere");
+  scene->resizer->set_region_targets({pin_left, pin_right});
+  r = scene->resizer->resize(scale);
   for (const CAR::Region_target& t : {pin_left, pin_right}) {
     const auto e = CAR::region_target_error(before, r.points, t, scale);
     RecordProperty("pinned_shape_error", std::to_string(e.shape));
@@ -177,13 +177,13 @@ TEST_F(UserControl, TranslatedScaledAndPinnedRegionsEndWhereAsked) {
     EXPECT_LE(e.centroid, 0.01);
     EXPECT_LE(e.scale, 0.01);
   }
-  barbell->resizer->set_region_targets({});
+  scene->resizer->set_region_targets({});
 }
 
-TEST_F(UserControl, NewMotionsOfTheSameRegionsOnlyReSolveAndAReSolveEqualsAFreshSolve) {
-  CAR::Model_resizer& resizer = *barbell->resizer;
+TEST_F(BarbellControl, NewMotionsOfTheSameRegionsOnlyReSolveAndAReSolveEqualsAFreshSolve) {
+  CAR::Model_resizer& resizer = *scene->resizer;
   CAR::Region_target a;
-  a.points = barbell->part("right_sphere");
+  a.points = scene->part("right_sphere");
   a.translation = {0, 0, 0.05};
   CAR::Region_target b = a;
   b.translation = {0.05, 0, -0.05};
@@ -206,8 +206,8 @@ TEST_F(UserControl, NewMotionsOfTheSameRegionsOnlyReSolveAndAReSolveEqualsAFresh
   EXPECT_EQ(resizer.set_region_targets({}), CAR::Update_cost::refactor);
 }
 
-TEST_F(UserControl, WhatAChangeCostsIsWhatItSays) {
-  CAR::Model_resizer& resizer = *barbell->resizer;
+TEST_F(BarbellControl, WhatAChangeCostsIsWhatItSays) {
+  CAR::Model_resizer& resizer = *scene->resizer;
   const CAR::Vec3 scale{1.5, 1, 1};
   const auto before = resizer.resize(scale);
   CAR::Resizing_options options = resizer.options();
@@ -222,10 +222,10 @@ TEST_F(UserControl, WhatAChangeCostsIsWhatItSays) {
   EXPECT_EQ(resizer.resize(scale).points, before.points);
 
   // new importance, and back: the same mesh, the same result
-  std::vector<double> flat(barbell->importance.size(), 0.5);
+  std::vector<double> flat(scene->importance.size(), 0.5);
   EXPECT_EQ(resizer.set_importance(flat), CAR::Update_cost::refactor);
   EXPECT_GT(max_distance(resizer.resize(scale).points, before.points), 1e-3);
-  resizer.set_importance(barbell->importance);
+  resizer.set_importance(scene->importance);
   EXPECT_EQ(resizer.resize(scale).points, before.points);
 
   EXPECT_THROW(resizer.set_importance(std::vector<double>(flat.size(), 2.0)), CAR::Input_error);
@@ -240,8 +240,8 @@ TEST_F(UserControl, WhatAChangeCostsIsWhatItSays) {
   EXPECT_THROW(resizer.set_region_targets({sheared}), CAR::Input_error);
 }
 
-TEST_F(UserControl, AMeshOptionRebuildsEverything) {
-  CAR::Model_resizer resizer(barbell->scene.soup.points, barbell->triangles, barbell->importance);
+TEST_F(BarbellControl, AMeshOptionRebuildsEverything) {
+  CAR::Model_resizer resizer(scene->scene.soup.points, scene->triangles, scene->importance);
   CAR::Resizing_options options = resizer.options();
   options.protective_mesh.target_tets = 15000;
   EXPECT_EQ(resizer.set_options(options), CAR::Update_cost::rebuild);
@@ -250,13 +250,13 @@ TEST_F(UserControl, AMeshOptionRebuildsEverything) {
 }
 
 // The paper's Fig. 13: resizing the result again, from the deformed mesh.
-TEST_F(UserControl, RepeatedResizingComposesTheSteps) {
-  const auto& input = barbell->scene.soup.points;
-  const CAR::Resizing_result first = barbell->resizer->resize({1, 0.8, 1});
-  const CAR::Model_resizer next = barbell->resizer->continued(first, barbell->importance);
+TEST_F(BarbellControl, RepeatedResizingComposesTheSteps) {
+  const auto& input = scene->scene.soup.points;
+  const CAR::Resizing_result first = scene->resizer->resize({1, 0.8, 1});
+  const CAR::Model_resizer next = scene->resizer->continued(first, scene->importance);
   // a unit step leaves the result where it is
   EXPECT_LT(max_distance(next.resize({1, 1, 1}).points, first.points),
-            1e-9 * barbell->resizer->model_box().diagonal());
+            1e-9 * scene->resizer->model_box().diagonal());
   const CAR::Resizing_result second = next.resize({1, 1, 1.3});
   EXPECT_EQ(second.mesh.inverted_tets, 0u);
   const CAR::Vec3 error =
@@ -264,37 +264,43 @@ TEST_F(UserControl, RepeatedResizingComposesTheSteps) {
   for (int a = 0; a < 3; ++a) EXPECT_LT(error[a], 0.005) << "axis " << a;
   // the spheres stayed round through both steps
   for (const char* sphere : {"left_sphere", "right_sphere"})
-    EXPECT_LT(CAR::part_shape_error(input, second.points, barbell->part(sphere)), 0.01) << sphere;
-  EXPECT_EQ(next.protective_mesh().tets, barbell->resizer->protective_mesh().tets);
+    EXPECT_LT(CAR::part_shape_error(input, second.points, scene->part(sphere)), 0.01) << sphere;
+  EXPECT_EQ(next.protective_mesh().tets, scene->resizer->protective_mesh().tets);
+  // continuing from a unit step is resizing afresh on the same mesh
+  const CAR::Model_resizer same =
+      scene->resizer->continued(scene->resizer->resize({1, 1, 1}), scene->importance);
+  EXPECT_LT(
+      max_distance(same.resize({1, 1, 1.3}).points, scene->resizer->resize({1, 1, 1.3}).points),
+      1e-9 * scene->resizer->model_box().diagonal());
 }
 
-TEST_F(UserControl, RepeatedResizingCarriesTheSymmetriesAndTheMirrors) {
-  const CAR::Resizing_result first = car->resizer->resize({1.3, 1, 1});
-  const CAR::Model_resizer next = car->resizer->continued(first, car->importance);
-  ASSERT_EQ(next.symmetries().size(), car->resizer->symmetries().size());
+TEST_F(CarControl, RepeatedResizingCarriesTheSymmetriesAndTheMirrors) {
+  const CAR::Resizing_result first = scene->resizer->resize({1.3, 1, 1});
+  const CAR::Model_resizer next = scene->resizer->continued(first, scene->importance);
+  ASSERT_EQ(next.symmetries().size(), scene->resizer->symmetries().size());
   for (int a = 0; a < 3; ++a)
     EXPECT_EQ(next.protective_mesh().mirror_vertex[a].empty(),
-              car->resizer->protective_mesh().mirror_vertex[a].empty());
+              scene->resizer->protective_mesh().mirror_vertex[a].empty());
   // the mid-plane moved with the model and is still its mid-plane
   for (const CAR::Symmetry_relation& r : next.symmetries())
     if (r.type == CAR::Symmetry_type::reflection && std::abs(r.normal[1]) == 1)
       EXPECT_NEAR(r.offset * r.normal[1], next.model_box().center(1), 1e-9);
   const CAR::Resizing_result second = next.resize({1, 1.2, 1});
   EXPECT_EQ(second.mesh.inverted_tets, 0u);
-  EXPECT_LT(congruence_residual(second.points, car->part("wheel_front_left"),
-                                car->part("wheel_rear_right")),
+  EXPECT_LT(congruence_residual(second.points, scene->part("wheel_front_left"),
+                                scene->part("wheel_rear_right")),
             1e-3);
 }
 
-TEST_F(UserControl, CarriedPointsMoveExactlyAsTheSpace) {
-  const CAR::Resizing_result r = barbell->resizer->resize({1.5, 1, 1});
-  const auto& points = barbell->scene.soup.points;
-  EXPECT_LT(max_distance(barbell->resizer->carry(points, r), r.points),
-            1e-12 * barbell->resizer->model_box().diagonal());
+TEST_F(BarbellControl, CarriedPointsMoveExactlyAsTheSpace) {
+  const CAR::Resizing_result r = scene->resizer->resize({1.5, 1, 1});
+  const auto& points = scene->scene.soup.points;
+  EXPECT_LT(max_distance(scene->resizer->carry(points, r), r.points),
+            1e-12 * scene->resizer->model_box().diagonal());
   // a point in the space around the model follows the space
-  const CAR::Axis_box& box = barbell->resizer->protective_mesh().box;
+  const CAR::Axis_box& box = scene->resizer->protective_mesh().box;
   const CAR::Vec3 corner = box.min;
-  EXPECT_NEAR(barbell->resizer->carry({corner}, r)[0][0], box.scaled(r.box_scale).min[0],
+  EXPECT_NEAR(scene->resizer->carry({corner}, r)[0][0], box.scaled(r.box_scale).min[0],
               1e-12 * box.diagonal());
-  EXPECT_THROW(barbell->resizer->carry({{box.max[0] + 1, 0, 0}}, r), CAR::Input_error);
+  EXPECT_THROW(scene->resizer->carry({{box.max[0] + 1, 0, 0}}, r), CAR::Input_error);
 }

@@ -112,6 +112,8 @@ int main(int argc, char** argv) {
     car3::write_model(positional[1], scene.soup);
     const std::vector<std::size_t> important = scene.important_vertices();
     if (!ids_path.empty()) write_ids(ids_path, important);
+    std::error_code ec;  // a folder that cannot be made shows as a file that cannot be written
+    if (!parts_dir.empty()) std::filesystem::create_directories(parts_dir, ec);
     for (std::size_t k = 0; k < scene.part_names.size() && !parts_dir.empty(); ++k)
       car3::write_model((std::filesystem::path(parts_dir) / (scene.part_names[k] + ".off")).string(),
                         part_soup(scene, k));

@@ -1,0 +1,188 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// User control (issue 5), printed as Markdown for bench/RESULTS.md:
+// 1. what each change to a prepared resizer costs on the barbell (new
+//    target, new region motions, new regions, repeated resizing), medians;
+// 2. a turned wheel on the car (the paper's Fig. 12): where it lands, and
+//    how congruent the other wheels stay, with and without the symmetry term.
+//   bench_user_control [TETS] [RUNS]
+#include <CGAL/Content_aware_resizing_3/model_resizer.h>
+#include <CGAL/Content_aware_resizing_3/quality.h>
+#include <CGAL/Content_aware_resizing_3/scene_generator.h>
+#include <CGAL/Content_aware_resizing_3/symmetry_detection.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <string>
+
+namespace CAR = CGAL::Content_aware_resizing_3;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double median_ms(int runs, const std::function<void()>& f) {
+  std::vector<double> ms;
+  for (int k = 0; k < runs; ++k) {
+    const auto t0 = Clock::now();
+    f();
+    ms.push_back(1e3 * std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  std::sort(ms.begin(), ms.end());
+  return ms[ms.size() / 2];
+}
+
+CAR::Mat3 rotation(int axis, double degrees) {
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(degrees * M_PI / 180, Eigen::Vector3d::Unit(axis)).toRotationMatrix();
+  CAR::Mat3 m;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m[i][j] = R(i, j);
+  return m;
+}
+
+std::vector<std::size_t> part(const CAR::Scene& scene, const std::string& name) {
+  const std::size_t k = std::size_t(
+      std::find(scene.part_names.begin(), scene.part_names.end(), name) - scene.part_names.begin());
+  std::vector<std::size_t> vertices;
+  for (std::size_t v = 0; v < scene.soup.points.size(); ++v)
+    if (scene.part_of_vertex[v] == k) vertices.push_back(v);
+  return vertices;
+}
+
+// RMS distance after the best rigid motion of part a onto part b (vertex k
+// onto vertex k), over a's diagonal
+double congruence(const std::vector<CAR::Vec3>& p, const std::vector<std::size_t>& a,
+                  const std::vector<std::size_t>& b) {
+  Eigen::Matrix3Xd A(3, Eigen::Index(a.size())), B(3, Eigen::Index(a.size()));
+  std::vector<CAR::Vec3> region;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    A.col(Eigen::Index(k)) << p[a[k]][0], p[a[k]][1], p[a[k]][2];
+    B.col(Eigen::Index(k)) << p[b[k]][0], p[b[k]][1], p[b[k]][2];
+    region.push_back(p[a[k]]);
+  }
+  const Eigen::Matrix4d T = Eigen::umeyama(A, B, false);
+  const Eigen::Matrix3Xd moved = (T.topLeftCorner<3, 3>() * A).colwise() + T.topRightCorner<3, 1>();
+  return std::sqrt((moved - B).colwise().squaredNorm().mean()) /
+         CAR::bounding_box(region).diagonal();
+}
+
+void costs(std::size_t tets, int runs) {
+  const CAR::Scene scene = CAR::make_barbell();
+  const auto triangles = CAR::triangulate_polygons(scene.soup).triangles;
+  std::vector<double> importance(scene.soup.points.size(), 0.0);
+  for (std::size_t v : scene.important_vertices()) importance[v] = 1;
+  CAR::Resizing_options options;
+  options.protective_mesh.target_tets = tets;
+  auto t0 = Clock::now();
+  CAR::Model_resizer resizer(scene.soup.points, triangles, importance, options);
+  const double build = std::chrono::duration<double>(Clock::now() - t0).count();
+  std::printf(
+      "barbell, %zu tets, built in %.2f s (%s)\n\n| change | cost | median ms |\n|---|---|---|\n",
+      resizer.protective_mesh().tets.size(), build,
+      CAR::linear_solver_name(options.solver.linear_solver));
+  const char* cost_name[] = {"re-solve", "refactor", "rebuild"};
+  auto row = [&](const char* what, CAR::Update_cost cost, double ms) {
+    std::printf("| %s | %s | %.2f |\n", what, cost_name[int(cost)], ms);
+  };
+  row("new target, no regions", CAR::Update_cost::re_solve, median_ms(runs, [&] {
+        resizer.resize({1.5, 1, 1});
+      }));
+  CAR::Region_target lift;
+  lift.points = part(scene, "right_sphere");
+  lift.translation = {0, 0, 0.05};
+  CAR::Update_cost cost = CAR::Update_cost::re_solve;
+  row("new regions (set_region_targets)", CAR::Update_cost::refactor, median_ms(3, [&] {
+        resizer.set_region_targets({});
+        cost = resizer.set_region_targets({lift});
+      }));
+  (void)cost;
+  row("new target, one region", CAR::Update_cost::re_solve, median_ms(runs, [&] {
+        resizer.resize({1.2, 1.1, 1});
+      }));
+  int k = 0;
+  row("new translation of the region + resize", CAR::Update_cost::re_solve, median_ms(runs, [&] {
+        lift.translation = {0, 0, 0.01 * (++k % 5)};
+        resizer.set_region_targets({lift});
+        resizer.resize({1.5, 1, 1});
+      }));
+  row("new scale of the region + resize", CAR::Update_cost::re_solve, median_ms(runs, [&] {
+        lift.scale = 1 + 0.02 * (++k % 5);
+        resizer.set_region_targets({lift});
+        resizer.resize({1.5, 1, 1});
+      }));
+  lift.scale = 1;
+  row("new turn of the region + resize (rotation-aware, 2 iterations)", CAR::Update_cost::re_solve,
+      median_ms(runs, [&] {
+        lift.rotation = rotation(1, 5.0 * (1 + ++k % 4));
+        resizer.set_region_targets({lift});
+        resizer.resize({1.5, 1, 1});
+      }));
+  resizer.set_region_targets({});
+  const CAR::Resizing_result first = resizer.resize({1, 0.8, 1});
+  row("continued(): the next step of repeated resizing", CAR::Update_cost::refactor,
+      median_ms(3, [&] { resizer.continued(first, importance); }));
+  std::printf("\n");
+}
+
+void turned_wheel(std::size_t tets) {
+  const CAR::Scene scene = CAR::make_car();
+  const auto triangles = CAR::triangulate_polygons(scene.soup).triangles;
+  std::vector<double> importance(scene.soup.points.size(), 0.0);
+  for (std::size_t v : scene.important_vertices()) importance[v] = 1;
+  const auto rear_left = part(scene, "wheel_rear_left");
+  const std::vector<std::vector<std::size_t>> others{part(scene, "wheel_front_left"),
+                                                     part(scene, "wheel_front_right"),
+                                                     part(scene, "wheel_rear_right")};
+  std::printf(
+      "car, wheels marked, scale 1.4 1 1, rear left wheel turned\n\n"
+      "| symmetry | turn | retries | ms | centroid error | angle error deg | "
+      "turned wheel shape | other wheels: worst shape | worst congruence |\n"
+      "|---|---|---|---|---|---|---|---|---|\n");
+  for (bool symmetric : {false, true}) {
+    CAR::Resizing_options options;
+    options.protective_mesh.target_tets = tets;
+    if (symmetric) {
+      options.symmetries = CAR::detect_symmetries(scene.soup.points, triangles);
+      CAR::weight_by_importance(options.symmetries, importance);
+    }
+    CAR::Model_resizer resizer(scene.soup.points, triangles, importance, options);
+    for (const auto& [axis, degrees] :
+         {std::pair<int, double>{1, 10}, {1, 20}, {1, 30}, {2, 10}, {2, 15}, {0, 10}}) {
+      CAR::Region_target turn;
+      turn.points = rear_left;
+      turn.rotation = rotation(axis, degrees);
+      resizer.set_region_targets({turn});
+      const auto t0 = Clock::now();
+      try {
+        const CAR::Resizing_result r = resizer.resize({1.4, 1, 1});
+        const double ms = 1e3 * std::chrono::duration<double>(Clock::now() - t0).count();
+        const auto e = CAR::region_target_error(scene.soup.points, r.points, turn, {1.4, 1, 1});
+        double shape = 0, congruent = 0;
+        for (std::size_t i = 0; i < others.size(); ++i) {
+          shape = std::max(shape, CAR::part_shape_error(scene.soup.points, r.points, others[i]));
+          for (std::size_t j = i + 1; j < others.size(); ++j)
+            congruent = std::max(congruent, congruence(r.points, others[i], others[j]));
+        }
+        std::printf("| %s | %g deg about %c | %d | %.0f | %.4f | %.3f | %.1e | %.1e | %.1e |\n",
+                    symmetric ? "detected" : "none", degrees, "xyz"[axis], r.retries_used, ms,
+                    e.centroid, e.angle_deg, e.shape, shape, congruent);
+      } catch (const CAR::Resizing_failure& f) {
+        std::printf("| %s | %g deg about %c | failed: %s |\n", symmetric ? "detected" : "none",
+                    degrees, "xyz"[axis], f.what());
+      }
+    }
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::size_t tets = argc > 1 ? std::stoul(argv[1]) : 50000;
+  const int runs = argc > 2 ? std::stoi(argv[2]) : 7;
+  costs(tets, runs);
+  turned_wheel(30000);
+}
