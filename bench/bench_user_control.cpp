@@ -128,6 +128,46 @@ void costs(std::size_t tets, int runs) {
   std::printf("\n");
 }
 
+// Repeated resizing: the second step from the deformed protective mesh
+// (continued(), no Mesh_3 run) against a fresh resizer of the first
+// result, measured on the spheres from the first result on.
+void repeated(std::size_t tets) {
+  const CAR::Scene scene = CAR::make_barbell();
+  const auto triangles = CAR::triangulate_polygons(scene.soup).triangles;
+  std::vector<double> importance(scene.soup.points.size(), 0.0);
+  for (std::size_t v : scene.important_vertices()) importance[v] = 1;
+  std::vector<bool> spheres(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t) spheres[t] = importance[triangles[t][0]] > 0.5;
+  CAR::Resizing_options options;
+  options.protective_mesh.target_tets = tets;
+  const CAR::Model_resizer resizer(scene.soup.points, triangles, importance, options);
+  const CAR::Resizing_result first = resizer.resize({1, 0.8, 1});
+  const CAR::Vec3 second{1, 1, 1.3};
+  std::printf(
+      "barbell, spheres marked, 1 0.8 1 then 1 1 1.3\n\n| second step | prepare s | "
+      "sphere anisotropy | naive | right sphere shape error | tets |\n|---|---|---|---|---|---|\n");
+  for (bool fresh : {false, true}) {
+    const auto t0 = Clock::now();
+    const CAR::Model_resizer next =
+        fresh ? CAR::Model_resizer(first.points, triangles, importance, options)
+              : resizer.continued(first, importance);
+    const double prepare = std::chrono::duration<double>(Clock::now() - t0).count();
+    const CAR::Resizing_result r = next.resize(second);
+    const auto ours = CAR::summarize_anisotropy(
+        first.points, triangles, CAR::face_anisotropy(first.points, r.points, triangles), spheres);
+    const auto naive_points = CAR::naive_scaling(first.points, second);
+    const auto naive = CAR::summarize_anisotropy(
+        first.points, triangles, CAR::face_anisotropy(first.points, naive_points, triangles),
+        spheres);
+    std::printf("| %s | %.2f | %.4f | %.4f | %.1e | %zu |\n",
+                fresh ? "fresh resizer (Mesh_3 again)" : "continued()", prepare, ours.mean,
+                naive.mean,
+                CAR::part_shape_error(first.points, r.points, part(scene, "right_sphere")),
+                next.protective_mesh().tets.size());
+  }
+  std::printf("\n");
+}
+
 void turned_wheel(std::size_t tets) {
   const CAR::Scene scene = CAR::make_car();
   const auto triangles = CAR::triangulate_polygons(scene.soup).triangles;
@@ -184,5 +224,6 @@ int main(int argc, char** argv) {
   const std::size_t tets = argc > 1 ? std::stoul(argv[1]) : 50000;
   const int runs = argc > 2 ? std::stoi(argv[2]) : 7;
   costs(tets, runs);
+  repeated(30000);
   turned_wheel(30000);
 }
