@@ -35,41 +35,6 @@ double median_ms(int runs, const std::function<void()>& f) {
   return ms[ms.size() / 2];
 }
 
-CAR::Mat3 rotation(int axis, double degrees) {
-  const Eigen::Matrix3d R =
-      Eigen::AngleAxisd(degrees * M_PI / 180, Eigen::Vector3d::Unit(axis)).toRotationMatrix();
-  CAR::Mat3 m;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m[i][j] = R(i, j);
-  return m;
-}
-
-std::vector<std::size_t> part(const CAR::Scene& scene, const std::string& name) {
-  const std::size_t k = std::size_t(
-      std::find(scene.part_names.begin(), scene.part_names.end(), name) - scene.part_names.begin());
-  std::vector<std::size_t> vertices;
-  for (std::size_t v = 0; v < scene.soup.points.size(); ++v)
-    if (scene.part_of_vertex[v] == k) vertices.push_back(v);
-  return vertices;
-}
-
-// RMS distance after the best rigid motion of part a onto part b (vertex k
-// onto vertex k), over a's diagonal
-double congruence(const std::vector<CAR::Vec3>& p, const std::vector<std::size_t>& a,
-                  const std::vector<std::size_t>& b) {
-  Eigen::Matrix3Xd A(3, Eigen::Index(a.size())), B(3, Eigen::Index(a.size()));
-  std::vector<CAR::Vec3> region;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    A.col(Eigen::Index(k)) << p[a[k]][0], p[a[k]][1], p[a[k]][2];
-    B.col(Eigen::Index(k)) << p[b[k]][0], p[b[k]][1], p[b[k]][2];
-    region.push_back(p[a[k]]);
-  }
-  const Eigen::Matrix4d T = Eigen::umeyama(A, B, false);
-  const Eigen::Matrix3Xd moved = (T.topLeftCorner<3, 3>() * A).colwise() + T.topRightCorner<3, 1>();
-  return std::sqrt((moved - B).colwise().squaredNorm().mean()) /
-         CAR::bounding_box(region).diagonal();
-}
-
 void costs(std::size_t tets, int runs) {
   const CAR::Scene scene = CAR::make_barbell();
   const auto triangles = CAR::triangulate_polygons(scene.soup).triangles;
@@ -92,7 +57,7 @@ void costs(std::size_t tets, int runs) {
         resizer.resize({1.5, 1, 1});
       }));
   CAR::Region_target lift;
-  lift.points = part(scene, "right_sphere");
+  lift.points = scene.part_vertices("right_sphere");
   lift.translation = {0, 0, 0.05};
   CAR::Update_cost cost = CAR::Update_cost::re_solve;
   row("new regions (set_region_targets)", CAR::Update_cost::refactor, median_ms(3, [&] {
@@ -117,7 +82,7 @@ void costs(std::size_t tets, int runs) {
   lift.scale = 1;
   row("new turn of the region + resize (rotation-aware, 2 iterations)", CAR::Update_cost::re_solve,
       median_ms(runs, [&] {
-        lift.rotation = rotation(1, 5.0 * (1 + ++k % 4));
+        lift.rotation = CAR::axis_rotation({0, 1, 0}, 5.0 * (1 + ++k % 4));
         resizer.set_region_targets({lift});
         resizer.resize({1.5, 1, 1});
       }));
@@ -162,7 +127,7 @@ void repeated(std::size_t tets) {
     std::printf("| %s | %.2f | %.4f | %.4f | %.1e | %zu |\n",
                 fresh ? "fresh resizer (Mesh_3 again)" : "continued()", prepare, ours.mean,
                 naive.mean,
-                CAR::part_shape_error(first.points, r.points, part(scene, "right_sphere")),
+                CAR::part_shape_error(first.points, r.points, scene.part_vertices("right_sphere")),
                 next.protective_mesh().tets.size());
   }
   std::printf("\n");
@@ -173,10 +138,10 @@ void turned_wheel(std::size_t tets) {
   const auto triangles = CAR::triangulate_polygons(scene.soup).triangles;
   std::vector<double> importance(scene.soup.points.size(), 0.0);
   for (std::size_t v : scene.important_vertices()) importance[v] = 1;
-  const auto rear_left = part(scene, "wheel_rear_left");
-  const std::vector<std::vector<std::size_t>> others{part(scene, "wheel_front_left"),
-                                                     part(scene, "wheel_front_right"),
-                                                     part(scene, "wheel_rear_right")};
+  const auto rear_left = scene.part_vertices("wheel_rear_left");
+  const std::vector<std::vector<std::size_t>> others{scene.part_vertices("wheel_front_left"),
+                                                     scene.part_vertices("wheel_front_right"),
+                                                     scene.part_vertices("wheel_rear_right")};
   std::printf(
       "car, wheels marked, scale 1.4 1 1, rear left wheel turned\n\n"
       "| symmetry | turn | retries | ms | centroid error | angle error deg | "
@@ -194,7 +159,9 @@ void turned_wheel(std::size_t tets) {
          {std::pair<int, double>{1, 10}, {1, 20}, {1, 30}, {2, 10}, {2, 15}, {0, 10}}) {
       CAR::Region_target turn;
       turn.points = rear_left;
-      turn.rotation = rotation(axis, degrees);
+      CAR::Vec3 unit{0, 0, 0};
+      unit[std::size_t(axis)] = 1;
+      turn.rotation = CAR::axis_rotation(unit, degrees);
       resizer.set_region_targets({turn});
       const auto t0 = Clock::now();
       try {
@@ -205,7 +172,8 @@ void turned_wheel(std::size_t tets) {
         for (std::size_t i = 0; i < others.size(); ++i) {
           shape = std::max(shape, CAR::part_shape_error(scene.soup.points, r.points, others[i]));
           for (std::size_t j = i + 1; j < others.size(); ++j)
-            congruent = std::max(congruent, congruence(r.points, others[i], others[j]));
+            congruent =
+                std::max(congruent, CAR::congruence_residual(r.points, others[i], others[j]));
         }
         std::printf("| %s | %g deg about %c | %d | %.0f | %.4f | %.3f | %.1e | %.1e | %.1e |\n",
                     symmetric ? "detected" : "none", degrees, "xyz"[axis], r.retries_used, ms,

@@ -106,6 +106,21 @@ double part_shape_error(const std::vector<Vec3>& before, const std::vector<Vec3>
   return rms / (bounding_box(region).diagonal() * scale);
 }
 
+double congruence_residual(const std::vector<Vec3>& points, const std::vector<std::size_t>& a,
+                           const std::vector<std::size_t>& b) {
+  if (a.size() != b.size()) throw std::invalid_argument("congruence_residual: parts of one size expected");
+  Eigen::Matrix3Xd pa(3, Eigen::Index(a.size())), pb(3, Eigen::Index(b.size()));
+  std::vector<Vec3> part;
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    pa.col(Eigen::Index(k)) = vec(points[a[k]]);
+    pb.col(Eigen::Index(k)) = vec(points[b[k]]);
+    part.push_back(points[a[k]]);
+  }
+  const Eigen::Matrix4d T = Eigen::umeyama(pa, pb, false);
+  const Eigen::Matrix3Xd moved = (T.topLeftCorner<3, 3>() * pa).colwise() + T.topRightCorner<3, 1>();
+  return std::sqrt((moved - pb).colwise().squaredNorm().mean()) / bounding_box(part).diagonal();
+}
+
 Region_target_error region_target_error(const std::vector<Vec3>& before,
                                         const std::vector<Vec3>& after,
                                         const Region_target& target, const Vec3& scale) {

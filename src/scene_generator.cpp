@@ -112,6 +112,15 @@ std::vector<std::size_t> Scene::important_vertices() const {
   return ids;
 }
 
+std::vector<std::size_t> Scene::part_vertices(const std::string& name) const {
+  const auto part = std::find(part_names.begin(), part_names.end(), name);
+  if (part == part_names.end()) throw std::invalid_argument("no part called " + name);
+  std::vector<std::size_t> ids;
+  for (std::size_t v = 0; v < part_of_vertex.size(); ++v)
+    if (part_of_vertex[v] == std::size_t(part - part_names.begin())) ids.push_back(v);
+  return ids;
+}
+
 void append(Polygon_soup& into, const Polygon_soup& part) {
   const std::size_t offset = into.points.size();
   into.points.insert(into.points.end(), part.points.begin(), part.points.end());

@@ -71,6 +71,13 @@ Vec3 preimage(const Symmetry_relation& relation, const Vec3& x) {
   return to_vec3(mat(relation.rotation).transpose() * (vec(x) - vec(relation.translation)));
 }
 
+Mat3 axis_rotation(const Vec3& axis, double degrees) {
+  if (!(std::hypot(axis[0], axis[1], axis[2]) > 0))
+    throw std::invalid_argument("axis_rotation: zero axis");
+  return to_mat3(
+      Eigen::AngleAxisd(degrees * std::acos(-1.0) / 180, vec(axis).normalized()).toRotationMatrix());
+}
+
 void fit_transformation(Symmetry_relation& relation, const std::vector<std::array<Vec3, 2>>& pairs,
                         const std::vector<std::array<Mat3, 2>>& frames, double kappa) {
   if (pairs.empty()) throw std::invalid_argument("fit_transformation: no pairs");

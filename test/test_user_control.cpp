@@ -20,44 +20,6 @@ namespace {
 
 using Triangles = std::vector<std::array<std::size_t, 3>>;
 
-CAR::Mat3 rotation(int axis, double degrees) {
-  const Eigen::Matrix3d R =
-      Eigen::AngleAxisd(degrees * M_PI / 180, Eigen::Vector3d::Unit(axis)).toRotationMatrix();
-  CAR::Mat3 m;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) m[i][j] = R(i, j);
-  return m;
-}
-
-// the vertices of each part of a scene, in order
-std::vector<std::vector<std::size_t>> part_vertices(const CAR::Scene& scene) {
-  std::vector<std::vector<std::size_t>> parts(scene.part_names.size());
-  for (std::size_t v = 0; v < scene.soup.points.size(); ++v)
-    parts[scene.part_of_vertex[v]].push_back(v);
-  return parts;
-}
-
-// RMS distance between two parts after the best rigid motion of `a` onto
-// `b`, vertex k onto vertex k, over the diagonal of `a`'s box: 0 for
-// congruent copies (the car's wheels are translates of one cylinder).
-double congruence_residual(const std::vector<CAR::Vec3>& points, const std::vector<std::size_t>& a,
-                           const std::vector<std::size_t>& b) {
-  Eigen::Matrix3Xd pa(3, Eigen::Index(a.size())), pb(3, Eigen::Index(b.size()));
-  std::vector<CAR::Vec3> part;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    for (int c = 0; c < 3; ++c) {
-      pa(c, Eigen::Index(k)) = points[a[k]][c];
-      pb(c, Eigen::Index(k)) = points[b[k]][c];
-    }
-    part.push_back(points[a[k]]);
-  }
-  const Eigen::Matrix4d T = Eigen::umeyama(pa, pb, false);
-  const Eigen::Matrix3Xd moved =
-      (T.topLeftCorner<3, 3>() * pa).colwise() + T.topRightCorner<3, 1>();
-  return std::sqrt((moved - pb).colwise().squaredNorm().mean()) /
-         CAR::bounding_box(part).diagonal();
-}
-
 double max_distance(const std::vector<CAR::Vec3>& a, const std::vector<CAR::Vec3>& b) {
   double worst = 0;
   for (std::size_t i = 0; i < a.size(); ++i)
@@ -70,14 +32,12 @@ struct Prepared {
   CAR::Scene scene;
   Triangles triangles;
   std::vector<double> importance;
-  std::vector<std::vector<std::size_t>> parts;
   std::unique_ptr<CAR::Model_resizer> resizer;
 
   Prepared(CAR::Scene s, bool symmetry) : scene(std::move(s)) {
     triangles = CAR::triangulate_polygons(scene.soup).triangles;
     importance.assign(scene.soup.points.size(), 0.0);
     for (std::size_t v : scene.important_vertices()) importance[v] = 1;
-    parts = part_vertices(scene);
     CAR::Resizing_options options;
     if (symmetry) {
       options.symmetries = CAR::detect_symmetries(scene.soup.points, triangles);
@@ -86,10 +46,7 @@ struct Prepared {
     resizer =
         std::make_unique<CAR::Model_resizer>(scene.soup.points, triangles, importance, options);
   }
-  const std::vector<std::size_t>& part(const std::string& name) const {
-    const auto k = std::find(scene.part_names.begin(), scene.part_names.end(), name);
-    return parts[std::size_t(k - scene.part_names.begin())];
-  }
+  std::vector<std::size_t> part(const std::string& name) const { return scene.part_vertices(name); }
 };
 
 // One prepared scene per suite (each test runs in its own process under
@@ -119,13 +76,14 @@ TEST_F(CarControl, ATurnedWheelLandsWhereAskedAndTheOtherWheelsStayCongruent) {
   const CAR::Vec3 scale{1.4, 1, 1};
   const std::vector<std::string> others{"wheel_front_left", "wheel_front_right",
                                         "wheel_rear_right"};
-  for (const auto& [axis, degrees] : {std::pair<int, double>{1, 20}, {2, 10}}) {
+  for (const auto& [axis, degrees] :
+       {std::pair<CAR::Vec3, double>{{0, 1, 0}, 20}, {{0, 0, 1}, 10}}) {
     CAR::Region_target turn;
     turn.points = scene->part("wheel_rear_left");
-    turn.rotation = rotation(axis, degrees);
+    turn.rotation = CAR::axis_rotation(axis, degrees);
     scene->resizer->set_region_targets({turn});
     const CAR::Resizing_result r = scene->resizer->resize(scale);
-    const std::string name = "axis " + std::to_string(axis);
+    const std::string name = axis[1] == 1 ? "about the axle" : "steered";
     EXPECT_EQ(r.mesh.inverted_tets, 0u) << name;
     const CAR::Region_target_error e =
         CAR::region_target_error(scene->scene.soup.points, r.points, turn, scale);
@@ -139,8 +97,9 @@ TEST_F(CarControl, ATurnedWheelLandsWhereAskedAndTheOtherWheelsStayCongruent) {
                 1e-3)
           << name << " " << others[i];
       for (std::size_t j = i + 1; j < others.size(); ++j)
-        EXPECT_LT(congruence_residual(r.points, scene->part(others[i]), scene->part(others[j])),
-                  1e-3)
+        EXPECT_LT(
+            CAR::congruence_residual(r.points, scene->part(others[i]), scene->part(others[j])),
+            1e-3)
             << name << " " << others[i] << " " << others[j];
     }
   }
@@ -187,7 +146,7 @@ TEST_F(BarbellControl, NewMotionsOfTheSameRegionsOnlyReSolveAndAReSolveEqualsAFr
   a.translation = {0, 0, 0.05};
   CAR::Region_target b = a;
   b.translation = {0.05, 0, -0.05};
-  b.rotation = rotation(0, 5);
+  b.rotation = CAR::axis_rotation({1, 0, 0}, 5);
   EXPECT_EQ(resizer.set_region_targets({a}), CAR::Update_cost::refactor);
   const auto first = resizer.resize({1.5, 1, 1});
   const auto t0 = std::chrono::steady_clock::now();
@@ -287,8 +246,8 @@ TEST_F(CarControl, RepeatedResizingCarriesTheSymmetriesAndTheMirrors) {
       EXPECT_NEAR(r.offset * r.normal[1], next.model_box().center(1), 1e-9);
   const CAR::Resizing_result second = next.resize({1, 1.2, 1});
   EXPECT_EQ(second.mesh.inverted_tets, 0u);
-  EXPECT_LT(congruence_residual(second.points, scene->part("wheel_front_left"),
-                                scene->part("wheel_rear_right")),
+  EXPECT_LT(CAR::congruence_residual(second.points, scene->part("wheel_front_left"),
+                                     scene->part("wheel_rear_right")),
             1e-3);
 }
 
@@ -303,4 +262,21 @@ TEST_F(BarbellControl, CarriedPointsMoveExactlyAsTheSpace) {
   EXPECT_NEAR(scene->resizer->carry({corner}, r)[0][0], box.scaled(r.box_scale).min[0],
               1e-12 * box.diagonal());
   EXPECT_THROW(scene->resizer->carry({{box.max[0] + 1, 0, 0}}, r), CAR::Input_error);
+}
+
+TEST(UserControlMeasures, RotationsCongruenceAndPartsAgainstKnownAnswers) {
+  const CAR::Mat3 quarter = CAR::axis_rotation({0, 0, 2}, 90);  // x to y
+  EXPECT_NEAR(quarter[1][0], 1, 1e-15);
+  EXPECT_NEAR(quarter[0][1], -1, 1e-15);
+  EXPECT_NEAR(quarter[2][2], 1, 1e-15);
+  EXPECT_THROW(CAR::axis_rotation({0, 0, 0}, 10), std::invalid_argument);
+
+  const CAR::Scene car = CAR::make_car();
+  const auto front = car.part_vertices("wheel_front_left"),
+             rear = car.part_vertices("wheel_rear_left");
+  EXPECT_LT(CAR::congruence_residual(car.soup.points, front, rear), 1e-12);  // translates
+  std::vector<CAR::Vec3> bent = car.soup.points;
+  bent[rear[0]][2] += 0.05;
+  EXPECT_GT(CAR::congruence_residual(bent, front, rear), 1e-3);
+  EXPECT_THROW(car.part_vertices("spoiler"), std::invalid_argument);
 }

@@ -126,16 +126,6 @@ std::vector<std::size_t> select_region(const Region_spec& spec, const Polygon_so
   return selected;
 }
 
-// the rotation by `degrees` about `axis` (not zero), as a row-major matrix
-Mat3 axis_rotation(const std::vector<double>& axis, double degrees) {
-  const double length = std::hypot(axis[0], axis[1], axis[2]);
-  const double a = degrees * std::acos(-1.0) / 180, c = std::cos(a), s = std::sin(a);
-  const double x = axis[0] / length, y = axis[1] / length, z = axis[2] / length;
-  return {{{{c + x * x * (1 - c), x * y * (1 - c) - z * s, x * z * (1 - c) + y * s}},
-           {{y * x * (1 - c) + z * s, c + y * y * (1 - c), y * z * (1 - c) - x * s}},
-           {{z * x * (1 - c) - y * s, z * y * (1 - c) + x * s, c + z * z * (1 - c)}}}};
-}
-
 Options parse_command_line(int argc, const char* const* argv) {
   Options o;
   bool have_source = false;
@@ -173,7 +163,7 @@ Options parse_command_line(int argc, const char* const* argv) {
         const auto r = parse_numbers(value(i, arg), 4, arg);
         if (!(std::hypot(r[0], r[1], r[2]) > 0))
           throw Input_error("--rotate: the axis AX,AY,AZ must not be zero");
-        op.target.rotation = axis_rotation(r, r[3]);
+        op.target.rotation = axis_rotation({r[0], r[1], r[2]}, r[3]);
       } else if (arg == "--scale-region") {
         op.target.scale = parse_number(value(i, arg), arg);
         if (!(op.target.scale > 0) || op.target.scale > 1000)

@@ -51,6 +51,12 @@ Vec3 extent_error(const std::vector<Vec3>& after, const Axis_box& target);
 double part_shape_error(const std::vector<Vec3>& before, const std::vector<Vec3>& after,
                         const std::vector<std::size_t>& vertices);
 
+/// RMS distance between the parts `a` and `b` of `points` (vertex k of a
+/// corresponding to vertex k of b) after the best rigid motion of a onto b,
+/// over the diagonal of a's box: 0 for congruent copies
+double congruence_residual(const std::vector<Vec3>& points, const std::vector<std::size_t>& a,
+                           const std::vector<std::size_t>& b);
+
 /// How far a resized region is from its `Region_target`.
 struct Region_target_error {
   double centroid = 0;   ///< from its destination, over the diagonal of the model's box before

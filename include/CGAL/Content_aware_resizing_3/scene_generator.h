@@ -38,6 +38,9 @@ struct Scene {
 
   /// sorted ids of the vertices of the important parts
   std::vector<std::size_t> important_vertices() const;
+  /// sorted ids of the vertices of the part called `name`; throws
+  /// `std::invalid_argument` if there is none
+  std::vector<std::size_t> part_vertices(const std::string& name) const;
 };
 
 /// \ingroup PkgContentAwareResizing3Ref

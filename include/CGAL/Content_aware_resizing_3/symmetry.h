@@ -58,6 +58,9 @@ Vec3 image(const Symmetry_relation& relation, const Vec3& x);
 /// the inverse image (a reflection is its own inverse)
 Vec3 preimage(const Symmetry_relation& relation, const Vec3& x);
 
+/// the rotation by `degrees` about `axis` (not zero; right-handed)
+Mat3 axis_rotation(const Vec3& axis, double degrees);
+
 /// @brief fits `relation`'s transformation (keeping its type) to `pairs`,
 /// minimising `sum |T(p) - q|^2` in closed form.
 ///
