@@ -89,48 +89,50 @@ Vec3 extent_error(const std::vector<Vec3>& after, const Axis_box& target) {
   return e;
 }
 
+namespace {
+// the `ids` of `points` as the columns of a matrix
+Eigen::Matrix3Xd columns(const std::vector<Vec3>& points, const std::vector<std::size_t>& ids) {
+  Eigen::Matrix3Xd m(3, Eigen::Index(ids.size()));
+  for (std::size_t k = 0; k < ids.size(); ++k) m.col(Eigen::Index(k)) = vec(points[ids[k]]);
+  return m;
+}
+
+// RMS of |T from - to| for the 4x4 affine T
+double rms_residual(const Eigen::Matrix4d& T, const Eigen::Matrix3Xd& from,
+                    const Eigen::Matrix3Xd& to) {
+  const Eigen::Matrix3Xd moved = (T.topLeftCorner<3, 3>() * from).colwise() + T.topRightCorner<3, 1>();
+  return std::sqrt((moved - to).colwise().squaredNorm().mean());
+}
+
+double diagonal_of(const std::vector<Vec3>& points, const std::vector<std::size_t>& ids) {
+  std::vector<Vec3> part;
+  for (std::size_t v : ids) part.push_back(points[v]);
+  return bounding_box(part).diagonal();
+}
+}  // namespace
+
 double part_shape_error(const std::vector<Vec3>& before, const std::vector<Vec3>& after,
                         const std::vector<std::size_t>& vertices) {
   if (vertices.size() < 3) return 0;
-  Eigen::Matrix3Xd src(3, Eigen::Index(vertices.size())), dst(3, Eigen::Index(vertices.size()));
-  std::vector<Vec3> region;
-  for (std::size_t k = 0; k < vertices.size(); ++k) {
-    src.col(Eigen::Index(k)) = vec(before[vertices[k]]);
-    dst.col(Eigen::Index(k)) = vec(after[vertices[k]]);
-    region.push_back(before[vertices[k]]);
-  }
+  const Eigen::Matrix3Xd src = columns(before, vertices), dst = columns(after, vertices);
   const Eigen::Matrix4d T = Eigen::umeyama(src, dst, true);
   const double scale = std::cbrt(T.topLeftCorner<3, 3>().determinant());
-  const Eigen::Matrix3Xd fitted = (T.topLeftCorner<3, 3>() * src).colwise() + T.topRightCorner<3, 1>();
-  const double rms = std::sqrt((fitted - dst).colwise().squaredNorm().mean());
-  return rms / (bounding_box(region).diagonal() * scale);
+  return rms_residual(T, src, dst) / (diagonal_of(before, vertices) * scale);
 }
 
 double congruence_residual(const std::vector<Vec3>& points, const std::vector<std::size_t>& a,
                            const std::vector<std::size_t>& b) {
-  if (a.size() != b.size()) throw std::invalid_argument("congruence_residual: parts of one size expected");
-  Eigen::Matrix3Xd pa(3, Eigen::Index(a.size())), pb(3, Eigen::Index(b.size()));
-  std::vector<Vec3> part;
-  for (std::size_t k = 0; k < a.size(); ++k) {
-    pa.col(Eigen::Index(k)) = vec(points[a[k]]);
-    pb.col(Eigen::Index(k)) = vec(points[b[k]]);
-    part.push_back(points[a[k]]);
-  }
-  const Eigen::Matrix4d T = Eigen::umeyama(pa, pb, false);
-  const Eigen::Matrix3Xd moved = (T.topLeftCorner<3, 3>() * pa).colwise() + T.topRightCorner<3, 1>();
-  return std::sqrt((moved - pb).colwise().squaredNorm().mean()) / bounding_box(part).diagonal();
+  if (a.size() != b.size())
+    throw std::invalid_argument("congruence_residual: parts of one size expected");
+  const Eigen::Matrix3Xd pa = columns(points, a), pb = columns(points, b);
+  return rms_residual(Eigen::umeyama(pa, pb, false), pa, pb) / diagonal_of(points, a);
 }
 
 Region_target_error region_target_error(const std::vector<Vec3>& before,
                                         const std::vector<Vec3>& after,
                                         const Region_target& target, const Vec3& scale) {
   const Region_motion wanted = region_motion(target, before, bounding_box(before), scale);
-  const std::size_t n = target.points.size();
-  Eigen::Matrix3Xd src(3, Eigen::Index(n)), dst(3, Eigen::Index(n));
-  for (std::size_t k = 0; k < n; ++k) {
-    src.col(Eigen::Index(k)) = vec(before[target.points[k]]);
-    dst.col(Eigen::Index(k)) = vec(after[target.points[k]]);
-  }
+  const Eigen::Matrix3Xd src = columns(before, target.points), dst = columns(after, target.points);
   const Eigen::Matrix4d T = Eigen::umeyama(src, dst, true);
   const double fitted_scale = std::cbrt(T.topLeftCorner<3, 3>().determinant());
   const Eigen::Matrix3d turn = T.topLeftCorner<3, 3>() / fitted_scale;
