@@ -796,14 +796,20 @@ std::vector<Vec3> Model_resizer::carry(const std::vector<Vec3>& points,
 Resizing_result Model_resizer::Impl::solve_to_extent(
     const Resizing_solver& solver, const Vec3& scale,
     std::optional<Resizing_result>& last_valid) const {
-  Resizing_result r;
-  Vec3 box_scale = scale, previous_scale{}, previous_extent{};
-  double solve_seconds = 0;
   const std::vector<Region_motion> motions = region_motions(scale);
   const Axis_box rest_extent = extent_box(points);
+  Resizing_result r;
+  double solve_seconds = 0;
   std::size_t linear_iterations = 0;
-  for (int it = 0; it < options.extent_iterations; ++it) {
-    r.mesh = solver.solve(box_scale, motions);
+  // One solve at `box_scale` into r; returns whether the extent is met,
+  // and sets `next` to the secant step (`previous`: the last solve of this
+  // kind, or none)
+  struct Sample {
+    Vec3 box_scale, extent;
+  };
+  auto solve_at = [&](const Vec3& box_scale, bool first_step_only,
+                      const std::optional<Sample>& previous, Vec3& next) {
+    r.mesh = solver.solve(box_scale, motions, first_step_only);
     solve_seconds += r.mesh.solve_seconds;
     linear_iterations += r.mesh.linear_iterations;
     r.mesh.solve_seconds = solve_seconds;  // all the solves this target took
@@ -815,7 +821,7 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
     r.box_scale = box_scale;
     const Axis_box got = extent_box(r.points);
     bool converged = true;
-    Vec3 next = box_scale;
+    next = box_scale;
     for (int a = 0; a < 3; ++a) {
       const double wanted = scale[a] * rest_extent.extent(a);
       if (!(rest_extent.extent(a) > 0) ||
@@ -825,14 +831,38 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
       // secant on the model's extent as a function of the box scale; the first
       // step assumes they change alike
       double slope = rest_extent.extent(a);
-      if (it > 0 && box_scale[a] != previous_scale[a])
-        slope = (got.extent(a) - previous_extent[a]) / (box_scale[a] - previous_scale[a]);
+      if (previous && box_scale[a] != previous->box_scale[a])
+        slope = (got.extent(a) - previous->extent[a]) / (box_scale[a] - previous->box_scale[a]);
       if (!(slope > 0.05 * rest_extent.extent(a))) slope = rest_extent.extent(a);
       next[a] = std::max(box_scale[a] + (wanted - got.extent(a)) / slope, 0.05 * scale[a]);
     }
+    return converged;
+  };
+  auto extent_of = [&] {
+    const Axis_box got = extent_box(r.points);
+    return Vec3{got.extent(0), got.extent(1), got.extent(2)};
+  };
+
+  Vec3 box_scale = scale, next;
+  std::optional<Sample> previous;
+  // An iterated solve is several global steps: the box is first corrected
+  // on the first global step alone (precomputed, about 1 ms on 46k tets),
+  // and the iterated solves start from there (a turned region's target:
+  // 89 -> 59 ms on the barbell's 46k tets; bench/RESULTS.md)
+  const Solver_options& schedule = solver.options();
+  if (schedule.energy == Energy::similarity && (schedule.iterations > 1 || schedule.steps > 1)) {
+    for (int it = 0; it < options.extent_iterations; ++it) {
+      if (solve_at(box_scale, true, previous, next) || r.mesh.inverted_tets > 0) break;
+      previous = Sample{box_scale, extent_of()};
+      box_scale = next;
+    }
+    previous.reset();
+  }
+  for (int it = 0; it < options.extent_iterations; ++it) {
+    const bool converged = solve_at(box_scale, false, previous, next);
+    if (r.mesh.inverted_tets > 0 && it > 0) break;  // `last_valid` is the last fold-free one
     if (converged || r.mesh.inverted_tets > 0 || it + 1 == options.extent_iterations) break;
-    for (int a = 0; a < 3; ++a) previous_extent[a] = got.extent(a);
-    previous_scale = box_scale;
+    previous = Sample{box_scale, extent_of()};
     box_scale = next;
     last_valid = std::move(r);  // its vectors are replaced by the next solve
   }

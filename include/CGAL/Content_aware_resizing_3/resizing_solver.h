@@ -188,14 +188,19 @@ class Resizing_solver {
   /// deforms the mesh so its box becomes `mesh.box.scaled(scale)`;
   /// `motions[k]` is where region k goes (one per region). Progressive
   /// steps ramp each motion from rest (the rotation by its angle). Throws
-  /// `Resizing_failure` if PCG does not converge.
-  Solve_result solve(const Vec3& scale, const std::vector<Region_motion>& motions = {}) const;
+  /// `Resizing_failure` if PCG does not converge. With `first_step_only`,
+  /// the first global step alone, at the full target: the precomputed one
+  /// (unless a symmetry mixes the axes), a cheap estimate of an iterated
+  /// solve.
+  Solve_result solve(const Vec3& scale, const std::vector<Region_motion>& motions = {},
+                     bool first_step_only = false) const;
 
   /// changes how `solve()` iterates: the options' `steps`, `iterations` and
   /// `rotations`, which the factorisation does not depend on
   void set_schedule(int steps, int iterations, bool rotations);
 
   /// time the three factorisations (or preconditioners) took
+  const Solver_options& options() const;
   double factor_seconds() const;
   /// conjugate-gradient iterations of the precomputed first step (0 for the
   /// direct solvers)
