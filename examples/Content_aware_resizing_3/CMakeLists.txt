@@ -6,3 +6,7 @@ add_executable(detect_symmetries detect_symmetries.cpp)
 target_link_libraries(detect_symmetries PRIVATE content_aware_resizing_3)
 add_test(NAME example_detect_symmetries
   COMMAND detect_symmetries ${PROJECT_SOURCE_DIR}/data/car.off)
+add_executable(turn_a_part turn_a_part.cpp)
+target_link_libraries(turn_a_part PRIVATE content_aware_resizing_3)
+add_test(NAME example_turn_a_part
+  COMMAND turn_a_part ${PROJECT_SOURCE_DIR}/data/car.off)
