@@ -24,9 +24,12 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-double median_ms(int runs, const std::function<void()>& f) {
+// the median time of `runs` calls of `f`, each after an untimed `setup`
+double median_ms(
+    int runs, const std::function<void()>& f, const std::function<void()>& setup = [] {}) {
   std::vector<double> ms;
   for (int k = 0; k < runs; ++k) {
+    setup();
     const auto t0 = Clock::now();
     f();
     ms.push_back(1e3 * std::chrono::duration<double>(Clock::now() - t0).count());
@@ -50,46 +53,46 @@ void costs(std::size_t tets, int runs) {
       resizer.protective_mesh().tets.size(), build,
       CAR::linear_solver_name(options.solver.linear_solver));
   const char* cost_name[] = {"re-solve", "refactor", "rebuild"};
+  // each row: what the setter reported it cost, and the median time
   auto row = [&](const char* what, CAR::Update_cost cost, double ms) {
     std::printf("| %s | %s | %.2f |\n", what, cost_name[int(cost)], ms);
   };
-  row("new target, no regions", CAR::Update_cost::re_solve, median_ms(runs, [&] {
-        resizer.resize({1.5, 1, 1});
-      }));
+  CAR::Update_cost cost = CAR::Update_cost::re_solve;
+  double ms = median_ms(runs, [&] { resizer.resize({1.5, 1, 1}); });
+  row("new target, no regions", cost, ms);
   CAR::Region_target lift;
   lift.points = scene.part_vertices("right_sphere");
   lift.translation = {0, 0, 0.05};
-  CAR::Update_cost cost = CAR::Update_cost::re_solve;
-  row("new regions (set_region_targets)", CAR::Update_cost::refactor, median_ms(3, [&] {
-        resizer.set_region_targets({});
-        cost = resizer.set_region_targets({lift});
-      }));
-  (void)cost;
-  row("new target, one region", CAR::Update_cost::re_solve, median_ms(runs, [&] {
-        resizer.resize({1.2, 1.1, 1});
-      }));
+  ms = median_ms(
+      3, [&] { cost = resizer.set_region_targets({lift}); },
+      [&] { resizer.set_region_targets({}); });
+  row("new regions (set_region_targets)", cost, ms);
+  ms = median_ms(runs, [&] { resizer.resize({1.2, 1.1, 1}); });
+  row("new target, one region", CAR::Update_cost::re_solve, ms);
   int k = 0;
-  row("new translation of the region + resize", CAR::Update_cost::re_solve, median_ms(runs, [&] {
-        lift.translation = {0, 0, 0.01 * (++k % 5)};
-        resizer.set_region_targets({lift});
-        resizer.resize({1.5, 1, 1});
-      }));
-  row("new scale of the region + resize", CAR::Update_cost::re_solve, median_ms(runs, [&] {
-        lift.scale = 1 + 0.02 * (++k % 5);
-        resizer.set_region_targets({lift});
-        resizer.resize({1.5, 1, 1});
-      }));
+  ms = median_ms(runs, [&] {
+    lift.translation = {0, 0, 0.01 * (++k % 5)};
+    cost = resizer.set_region_targets({lift});
+    resizer.resize({1.5, 1, 1});
+  });
+  row("new translation of the region + resize", cost, ms);
+  ms = median_ms(runs, [&] {
+    lift.scale = 1 + 0.02 * (++k % 5);
+    cost = resizer.set_region_targets({lift});
+    resizer.resize({1.5, 1, 1});
+  });
+  row("new scale of the region + resize", cost, ms);
   lift.scale = 1;
-  row("new turn of the region + resize (rotation-aware, 2 iterations)", CAR::Update_cost::re_solve,
-      median_ms(runs, [&] {
-        lift.rotation = CAR::axis_rotation({0, 1, 0}, 5.0 * (1 + ++k % 4));
-        resizer.set_region_targets({lift});
-        resizer.resize({1.5, 1, 1});
-      }));
+  ms = median_ms(runs, [&] {
+    lift.rotation = CAR::axis_rotation({0, 1, 0}, 5.0 * (1 + ++k % 4));
+    cost = resizer.set_region_targets({lift});
+    resizer.resize({1.5, 1, 1});
+  });
+  row("new turn of the region + resize (rotation-aware, 2 iterations)", cost, ms);
   resizer.set_region_targets({});
   const CAR::Resizing_result first = resizer.resize({1, 0.8, 1});
-  row("continued(): the next step of repeated resizing", CAR::Update_cost::refactor,
-      median_ms(3, [&] { resizer.continued(first, importance); }));
+  ms = median_ms(3, [&] { resizer.continued(first, importance); });
+  row("continued(): the next step of repeated resizing", CAR::Update_cost::refactor, ms);
   std::printf("\n");
 }
 

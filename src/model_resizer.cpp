@@ -260,9 +260,28 @@ void validate_options(const Resizing_options& o) {
   if (!(o.mirror_support >= 0 && o.mirror_support <= 1))
     throw Input_error("the mirror support must lie in [0,1]");
   validate_linear_solver(o.solver.linear_solver);  // before the protective mesh
+  if (!(o.solver.pcg_tolerance > 0 && o.solver.pcg_tolerance < 1) || o.solver.pcg_max_iterations < 1)
+    throw Input_error("the PCG tolerance must lie in (0, 1), with at least one iteration");
   for (const Symmetry_relation& r : o.symmetries)
     if (!(r.weight >= 0) || !std::isfinite(r.weight))
       throw Input_error("symmetry relation weights must be finite and non-negative");
+}
+
+void validate_region_targets(const std::vector<Region_target>& targets, std::size_t points) {
+  std::vector<bool> used(points, false);
+  for (const Region_target& t : targets) {
+    if (t.points.empty()) throw Input_error("a region target selects no point");
+    for (std::size_t v : t.points) {
+      if (v >= points) throw Input_error("a region target's point is out of range");
+      if (used[v]) throw Input_error("point " + std::to_string(v) + " is in two region targets");
+      used[v] = true;
+    }
+    if (!(t.scale > 0) || !std::isfinite(t.scale) || !(t.weight > 0) || !std::isfinite(t.weight))
+      throw Input_error("region scales and weights must be finite and positive");
+    const Eigen::Matrix3d R = internal::mat(t.rotation);
+    if (!((R * R.transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-6 && R.determinant() > 0))
+      throw Input_error("a region target's rotation is not a rotation");
+  }
 }
 
 void validate_importance(const std::vector<double>& importance, std::size_t points) {
@@ -389,6 +408,40 @@ struct Model_resizer::Impl {
     prepare_symmetries();
     factor();
   }
+  /// applies `change` to the settings and builds the system again (with the
+  /// importance transfer if `transfer_too`); if that throws, the resizer is
+  /// left as it was
+  template <class Change>
+  void rebuild_system(Change&& change, bool transfer_too) {
+    Impl saved;
+    saved.options = options;
+    saved.importance = importance;
+    saved.region_targets = region_targets;
+    saved.mesh_importance = mesh_importance;
+    saved.extent_points = extent_points;
+    saved.region_constraints = region_constraints;
+    saved.symmetry_constraints = symmetry_constraints;
+    saved.symmetry_uses = symmetry_uses;
+    saved.timings = timings;
+    try {
+      change();
+      if (transfer_too) transfer();
+      prepare_regions();
+      prepare_symmetries();
+      factor();
+    } catch (...) {
+      options = std::move(saved.options);
+      importance = std::move(saved.importance);
+      region_targets = std::move(saved.region_targets);
+      mesh_importance = std::move(saved.mesh_importance);
+      extent_points = std::move(saved.extent_points);
+      region_constraints = std::move(saved.region_constraints);
+      symmetry_constraints = std::move(saved.symmetry_constraints);
+      symmetry_uses = std::move(saved.symmetry_uses);
+      timings = saved.timings;
+      throw;
+    }
+  }
 
   void log(const std::string& message) const {
     if (options.log) options.log(message);
@@ -430,12 +483,15 @@ struct Model_resizer::Impl {
 
 Model_resizer::Model_resizer(const std::vector<Vec3>& points,
                              const std::vector<std::array<std::size_t, 3>>& triangles,
-                             const std::vector<double>& importance, Resizing_options options)
+                             const std::vector<double>& importance, Resizing_options options,
+                             std::vector<Region_target> region_targets)
     : m_impl(std::make_unique<Impl>()) {
   Impl& m = *m_impl;
   if (points.empty()) throw Input_error("the model has no points");
   validate_importance(importance, points.size());
   validate_options(options);
+  validate_region_targets(region_targets, points.size());
+  m.region_targets = std::move(region_targets);
   m.points = points;
   m.triangles = triangles;
   m.importance = importance;
@@ -634,40 +690,21 @@ std::vector<Region_motion> Model_resizer::Impl::region_motions(const Vec3& scale
 
 Update_cost Model_resizer::set_region_targets(std::vector<Region_target> targets) {
   Impl& m = *m_impl;
-  std::vector<bool> used(m.points.size(), false);
-  for (const Region_target& t : targets) {
-    if (t.points.empty()) throw Input_error("a region target selects no point");
-    for (std::size_t v : t.points) {
-      if (v >= m.points.size()) throw Input_error("a region target's point is out of range");
-      if (used[v])
-        throw Input_error("point " + std::to_string(v) + " is in two region targets");
-      used[v] = true;
-    }
-    if (!(t.scale > 0) || !std::isfinite(t.scale) || !(t.weight > 0) || !std::isfinite(t.weight))
-      throw Input_error("region scales and weights must be finite and positive");
-    const Eigen::Matrix3d R = internal::mat(t.rotation);
-    if (!((R * R.transpose() - Eigen::Matrix3d::Identity()).norm() < 1e-6 &&
-          R.determinant() > 0))
-      throw Input_error("a region target's rotation is not a rotation");
-  }
-  const bool same = same_regions(targets, m.region_targets);
-  m.region_targets = std::move(targets);
-  if (same) {
+  validate_region_targets(targets, m.points.size());
+  if (same_regions(targets, m.region_targets)) {
+    m.region_targets = std::move(targets);
     const Solver_options s = m.schedule();
     m.solver->set_schedule(s.steps, s.iterations, s.rotations);
     return Update_cost::re_solve;
   }
-  m.prepare_regions();
-  m.prepare_symmetries();
-  m.factor();
+  m.rebuild_system([&] { m.region_targets = std::move(targets); }, false);
   return Update_cost::refactor;
 }
 
 Update_cost Model_resizer::set_importance(std::vector<double> importance) {
   Impl& m = *m_impl;
   validate_importance(importance, m.points.size());
-  m.importance = std::move(importance);
-  m.build_system();
+  m.rebuild_system([&] { m.importance = std::move(importance); }, true);
   return Update_cost::refactor;
 }
 
@@ -688,18 +725,21 @@ Update_cost Model_resizer::set_options(Resizing_options options) {
   const bool new_system =
       s.energy != t.energy || s.smoothness != t.smoothness || s.steps != t.steps ||
       s.iterations != t.iterations || s.rotations != t.rotations ||
-      s.frame_alignment != t.frame_alignment || o.contrast != options.contrast ||
+      s.frame_alignment != t.frame_alignment || s.linear_solver != t.linear_solver ||
+      s.pcg_tolerance != t.pcg_tolerance || s.pcg_max_iterations != t.pcg_max_iterations ||
+      s.pcg_warm_start != t.pcg_warm_start || o.contrast != options.contrast ||
       o.transfer != options.transfer || o.exterior_importance != options.exterior_importance ||
       o.symmetry_weight != options.symmetry_weight;
-  m.options = std::move(options);
-  if (new_mesh) {
-    m.prepare_relations();
-    m.build_mesh();
-    m.build_system();
+  if (new_mesh) {  // built aside, so that a failure leaves this resizer as it was
+    *this = Model_resizer(m.points, m.triangles, m.importance, std::move(options),
+                          m.region_targets);
     return Update_cost::rebuild;
   }
-  if (!new_system) return Update_cost::re_solve;
-  m.build_system();
+  if (!new_system) {
+    m.options = std::move(options);
+    return Update_cost::re_solve;
+  }
+  m.rebuild_system([&] { m.options = std::move(options); }, true);
   return Update_cost::refactor;
 }
 
@@ -711,18 +751,21 @@ const std::vector<Region_target>& Model_resizer::region_targets() const {
 Model_resizer::Model_resizer() : m_impl(std::make_unique<Impl>()) {}
 
 Model_resizer Model_resizer::continued(const Resizing_result& result,
-                                       std::vector<double> importance) const {
+                                       std::vector<double> importance,
+                                       std::vector<Region_target> region_targets) const {
   const Impl& m = *m_impl;
   if (result.points.size() != m.points.size() ||
       result.mesh.positions.size() != m.mesh.points.size())
     throw std::invalid_argument("Model_resizer::continued: a result of this resizer expected");
   validate_importance(importance, m.points.size());
+  validate_region_targets(region_targets, m.points.size());
   Model_resizer next;
   Impl& n = *next.m_impl;
   n.points = result.points;
   n.triangles = m.triangles;
   n.importance = std::move(importance);
   n.options = m.options;
+  n.region_targets = std::move(region_targets);
   n.model_box = bounding_box(n.points);
   n.mesh = m.mesh;
   n.mesh.points = result.mesh.positions;
@@ -767,7 +810,12 @@ Model_resizer Model_resizer::continued(const Resizing_result& result,
         embed_points(m.mesh, m.neighbors, ends).interpolate(m.mesh, result.mesh.positions);
     Symmetry_relation carried = r;
     for (std::size_t k = 0; k < r.pairs.size(); ++k) carried.pairs[k] = {moved[2 * k], moved[2 * k + 1]};
-    if (!carried.pairs.empty()) fit_transformation(carried, carried.pairs);
+    // An axis-aligned resizing keeps a diagonal map diagonal: only its
+    // offset or translation moves (snapping refits it to the pairs). A rigid
+    // fit to pairs that moved non-rigidly tilted the car's wheel translation
+    // by 0.75 degree, past the snap, and the relation was then left out.
+    if (!internal::linear_part(r).isDiagonal(1e-12) && !carried.pairs.empty())
+      fit_transformation(carried, carried.pairs);
     snap_to_axes(carried, n.options.axis_tolerance);
     n.symmetries.push_back(std::move(carried));
   }

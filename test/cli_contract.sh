@@ -88,7 +88,7 @@ check "turned in place, within 1% ($(number centroid_error turnrep/report.json))
 check "two steps run: $(cat err.txt)" test $? -eq 0
 check "two steps reported" test "$(grep -c '"solves"' steprep/report.json)" -eq 2
 extent=$(grep -o '"bbox_error": \[[^]]*\]' steprep/report.json | tr -d '[],' | cut -d' ' -f2-)
-for e in $extent; do check "both steps' extent within 1% ($e)" below "$e" 0.01; done
+for e in $extent; do check "the two steps' combined extent within 1% ($e)" below "$e" 0.01; done
 check "pin of step 1 reported" grep -q '"option": "--pin"' steprep/report.json
 
 "$CAR_SCENE" table_vase tv.off --parts tvparts >/dev/null || exit 1

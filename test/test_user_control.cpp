@@ -188,6 +188,25 @@ TEST_F(BarbellControl, WhatAChangeCostsIsWhatItSays) {
   EXPECT_EQ(resizer.resize(scale).points, before.points);
 
   EXPECT_THROW(resizer.set_importance(std::vector<double>(flat.size(), 2.0)), CAR::Input_error);
+
+  // the linear solver is part of the system
+  options = resizer.options();
+  options.solver.linear_solver = CAR::Linear_solver::pcg;
+  EXPECT_EQ(resizer.set_options(options), CAR::Update_cost::refactor);
+  EXPECT_LT(max_distance(resizer.resize(scale).points, before.points),
+            1e-8 * resizer.model_box().diagonal());
+  // a setter that fails leaves the resizer as it was: PCG capped at one
+  // iteration cannot prepare the first step
+  CAR::Resizing_options capped = options;
+  capped.solver.pcg_max_iterations = 1;
+  capped.contrast = 500;
+  EXPECT_THROW(resizer.set_options(capped), CAR::Resizing_failure);
+  EXPECT_EQ(resizer.options().contrast, 1000);
+  EXPECT_LT(max_distance(resizer.resize(scale).points, before.points),
+            1e-8 * resizer.model_box().diagonal());
+  options.solver.linear_solver = CAR::default_linear_solver();
+  EXPECT_EQ(resizer.set_options(options), CAR::Update_cost::refactor);
+  EXPECT_EQ(resizer.resize(scale).points, before.points);
   CAR::Region_target empty;
   EXPECT_THROW(resizer.set_region_targets({empty}), CAR::Input_error);
   CAR::Region_target twice;
@@ -237,6 +256,9 @@ TEST_F(CarControl, RepeatedResizingCarriesTheSymmetriesAndTheMirrors) {
   const CAR::Resizing_result first = scene->resizer->resize({1.3, 1, 1});
   const CAR::Model_resizer next = scene->resizer->continued(first, scene->importance);
   ASSERT_EQ(next.symmetries().size(), scene->resizer->symmetries().size());
+  // kept as they were: a diagonal map stays diagonal, so nothing becomes a
+  // relation that mixes the axes and is left out
+  EXPECT_EQ(next.symmetry_uses(), scene->resizer->symmetry_uses());
   for (int a = 0; a < 3; ++a)
     EXPECT_EQ(next.protective_mesh().mirror_vertex[a].empty(),
               scene->resizer->protective_mesh().mirror_vertex[a].empty());

@@ -347,12 +347,17 @@ int run(const CAR::cli::Options& o) {
   if (o.threads > 0)
     threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
                                                     std::size_t(o.threads));
-  if (!o.report_dir.empty())
-    for (const std::string& file : report_files(o.report_dir))
-      for (const std::string& input : o.inputs)
-        if (same_file(input, file))
-          throw CAR::Input_error(file + ": the report would overwrite the input");
   const std::vector<std::string> outputs = o.analyze ? std::vector<std::string>{} : output_paths(o);
+  if (!o.report_dir.empty())
+    for (const std::string& file : report_files(o.report_dir)) {
+      for (const auto* files : {&o.inputs, &o.also})
+        for (const std::string& input : *files)
+          if (same_file(input, file))
+            throw CAR::Input_error(file + ": the report would overwrite the input");
+      for (const std::string& output : outputs)
+        if (same_file(output, file))
+          throw CAR::Input_error(file + ": the report would overwrite an output");
+    }
 
   auto t0 = Clock::now();
   Scene_files scene;
@@ -440,17 +445,19 @@ int run(const CAR::cli::Options& o) {
   CAR::Resizing_options options = o.resizing;
   options.log = log;
   options.symmetries = symmetries;
-  CAR::Model_resizer resizer(soup.points, faces.triangles, importance.importance, options);
+  CAR::Model_resizer resizer(soup.points, faces.triangles, importance.importance, options,
+                             step_targets(o, 0, target_regions));
   // what the report tells of the protective mesh, as built for the input
-  const CAR::Protective_mesh& pm = resizer.protective_mesh();
-  Json mesh_report = Json::object()
-                         .set("vertices", pm.points.size())
-                         .set("tets", pm.tets.size())
-                         .set("min_dihedral_deg", pm.min_dihedral_deg)
-                         .set("margin", options.protective_mesh.margin);
-  Json mirrored = Json::array();
-  for (int a = 0; a < 3; ++a)
-    if (!pm.mirror_vertex[a].empty()) mirrored.push(Json(std::string(1, "xyz"[a])));
+  Json mesh_report = Json::object(), mirrored = Json::array();
+  {
+    const CAR::Protective_mesh& pm = resizer.protective_mesh();
+    mesh_report.set("vertices", pm.points.size())
+        .set("tets", pm.tets.size())
+        .set("min_dihedral_deg", pm.min_dihedral_deg)
+        .set("margin", options.protective_mesh.margin);
+    for (int a = 0; a < 3; ++a)
+      if (!pm.mirror_vertex[a].empty()) mirrored.push(Json(std::string(1, "xyz"[a])));
+  }
   const CAR::Preparation_timings preparation = resizer.timings();
   const std::vector<CAR::Symmetry_use> symmetry_uses = resizer.symmetry_uses();
   const CAR::Axis_box model_box = resizer.model_box();
@@ -467,10 +474,10 @@ int run(const CAR::cli::Options& o) {
       log("step " + std::to_string(k + 1) + " of " + std::to_string(scales.size()));
       const auto step_importance = CAR::compute_model_importance(
           points, faces.triangles, scales[k], user, o.importance);
-      resizer = resizer.continued(steps.back().result, step_importance.importance);
+      resizer = resizer.continued(steps.back().result, step_importance.importance,
+                                  step_targets(o, k, target_regions));
     }
-    const std::vector<CAR::Region_target> targets = step_targets(o, k, target_regions);
-    if (!targets.empty()) resizer.set_region_targets(targets);
+    const std::vector<CAR::Region_target>& targets = resizer.region_targets();
     Step_record step{scales[k], resizer.resize(scales[k]), resizer.timings().factor, Json::array()};
     std::size_t index = 0;
     for (std::size_t r = 0; r < o.region_targets.size(); ++r) {

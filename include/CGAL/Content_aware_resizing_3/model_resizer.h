@@ -155,10 +155,12 @@ struct Preparation_timings {
 class Model_resizer {
  public:
   /// `points` and `triangles` describe the model (any soup); `importance`
-  /// holds a value in [0,1] per point.
+  /// holds a value in [0,1] per point; `region_targets` as
+  /// `set_region_targets()` takes them, without a second factorisation.
   Model_resizer(const std::vector<Vec3>& points,
                 const std::vector<std::array<std::size_t, 3>>& triangles,
-                const std::vector<double>& importance, Resizing_options options = {});
+                const std::vector<double>& importance, Resizing_options options = {},
+                std::vector<Region_target> region_targets = {});
   ~Model_resizer();
   Model_resizer(Model_resizer&&) noexcept;
   Model_resizer& operator=(Model_resizer&&) noexcept;
@@ -169,7 +171,8 @@ class Model_resizer {
 
   /// replaces the region targets (empty: none); throws `Input_error` for an
   /// empty region, a point out of range or in two regions, or a scale or
-  /// weight that is not finite and positive, or a `rotation` that is not one
+  /// weight that is not finite and positive, or a `rotation` that is not one.
+  /// Every setter leaves the resizer as it was if it throws.
   Update_cost set_region_targets(std::vector<Region_target> targets);
   /// replaces the model's importance (one value in [0,1] per point); the
   /// protective mesh, graded for the importance it was built with, is kept
@@ -185,7 +188,8 @@ class Model_resizer {
   /// `importance` (one value per point, for the next target) is
   /// transferred and the system factorised. The region targets are not
   /// carried. The mirrors stay where `result` is mirror-symmetric.
-  Model_resizer continued(const Resizing_result& result, std::vector<double> importance) const;
+  Model_resizer continued(const Resizing_result& result, std::vector<double> importance,
+                          std::vector<Region_target> region_targets = {}) const;
   /// the model's points carried by a result: `points` (anywhere in the
   /// protective box, for example another mesh or an animation frame)
   /// moved as the space is; throws `Input_error` for a point outside the box
