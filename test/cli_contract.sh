@@ -222,6 +222,15 @@ bad_folder "also missing"       barbell.off -o outdir --scale 1 1 1 --also missi
 bad_folder "two inputs, one name" barbell.off sub/barbell.off -o outdir --scale 1 1 1
 bad_folder "also outside the box" barbell.off -o outdir --scale 1.2 1 1 --tets 2000 --also far.off
 bad_folder "an input as output" outdir/../barbell.off -o . --scale 1 1 1 --also tv.off
+mkdir -p clobber2 && cp barbell.off clobber2/importance.ply 2>/dev/null
+"$CAR_RESIZE" barbell.off clobber2/importance.ply -o outdir --scale 1 1 1 --report clobber2 \
+  --quiet 2>err.txt
+check "report over an input part: exit 2" test $? -eq 2
+check "report over an input part: says so" grep -q "report would overwrite the input" err.txt
+bad_folder "report over an --also input" barbell.off -o outdir --scale 1 1 1 \
+  --also clobber2/importance.ply --report clobber2
+check "report over an --also input: says so" grep -q "report would overwrite the input" err.txt
+check "report over an --also input: input unchanged" cmp -s clobber2/importance.ply barbell.off
 # --- no valid result: a fold that survives every retry exits 1, writes nothing
 rm -f out.off
 "$CAR_RESIZE" barbell.off -o out.off --scale 0.05 20 1 "${spheres[@]}" --contrast 1000000 \
