@@ -896,7 +896,8 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
   // An iterated solve is several global steps: the box is first corrected
   // on the first global step alone (precomputed, about 1 ms on 46k tets),
   // and the iterated solves start from there (a turned region's target:
-  // 89 -> 59 ms on the barbell's 46k tets; bench/RESULTS.md)
+  // 89 -> 48 ms on the barbell's 46k tets with the faster local step;
+  // bench/RESULTS.md)
   const Solver_options& schedule = solver.options();
   if (schedule.energy == Energy::similarity && (schedule.iterations > 1 || schedule.steps > 1)) {
     for (int it = 0; it < options.extent_iterations; ++it) {
