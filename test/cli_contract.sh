@@ -106,15 +106,22 @@ max_difference() {  # the largest coordinate difference of two vertex lists
                                   if (d > m) m = d } } END { print m + 0 }'
 }
 for p in "${parts[@]}"; do vertices "tvout/$(basename "$p")"; done > from_parts.txt
-vertices tv_whole.off > from_whole.txt
-check "parts have the vertices of the whole" test "$(wc -l <from_parts.txt)" -eq "$(wc -l <from_whole.txt)"
-# Mesh_3 differs slightly from process to process, so the two runs agree to
-# about its effect, not bit for bit
-check "parts resize as the whole ($(max_difference from_parts.txt from_whole.txt))" \
-  below "$(max_difference from_parts.txt from_whole.txt)" 0.005
 vertices tvout/tv_copy.off > carried.txt
-check "the carried copy moved exactly as the model ($(max_difference carried.txt from_parts.txt))" \
-  below "$(max_difference carried.txt from_parts.txt)" 1e-9
+for p in "${parts[@]}"; do vertices "$p"; done > parts_in.txt
+vertices tv.off > whole_in.txt
+# The parts resize as the whole file: read, they are the whole file's
+# vertices, and in one run the whole file carried along (--also) lands
+# exactly on them.
+check "the parts are the whole file" cmp -s parts_in.txt whole_in.txt
+check "parts resize as the whole file, carried in the same run ($(max_difference carried.txt from_parts.txt))" \
+  below "$(max_difference carried.txt from_parts.txt)" 1e-12
+# A separate run of the whole file meshes its protective mesh again, and
+# Mesh_3 differs from process to process (8 runs of this command: at least 5 meshes
+# of 7763-7769 tets, results up to 0.029 apart, 1.2% of the diagonal, when
+# run side by side; issue 8), so this only checks that it is the same scene.
+vertices tv_whole.off > from_whole.txt
+check "a separate run of the whole file agrees roughly ($(max_difference from_parts.txt from_whole.txt))" \
+  below "$(max_difference from_parts.txt from_whole.txt)" 0.1
 check "inputs unchanged" cmp -s tv.off tv_copy.off
 
 # --- bad input: exit 2, one line on stderr, no output file
