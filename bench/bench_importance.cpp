@@ -24,15 +24,13 @@
 #include <functional>
 #include <string>
 
+#include "median.h"
+
 namespace CAR = CGAL::Content_aware_resizing_3;
+using car3_bench::median;
 using Triangles = std::vector<std::array<std::size_t, 3>>;
 
 namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 double seconds(const std::function<void()>& f) {
   const auto t0 = std::chrono::steady_clock::now();

@@ -16,14 +16,12 @@
 #include <cstdio>
 #include <string>
 
+#include "median.h"
+
 namespace CAR = CGAL::Content_aware_resizing_3;
+using car3_bench::median;
 
 namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

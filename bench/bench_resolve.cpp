@@ -13,14 +13,10 @@
 #include <cstdio>
 #include <string>
 
-namespace CAR = CGAL::Content_aware_resizing_3;
+#include "median.h"
 
-namespace {
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-}  // namespace
+namespace CAR = CGAL::Content_aware_resizing_3;
+using car3_bench::median;
 
 int main(int argc, char** argv) {
   const std::size_t tets = argc > 1 ? std::stoul(argv[1]) : 50000;

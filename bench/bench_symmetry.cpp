@@ -29,7 +29,10 @@
 #include <string>
 #include <vector>
 
+#include "median.h"
+
 namespace CAR = CGAL::Content_aware_resizing_3;
+using car3_bench::median;
 using Triangles = std::vector<std::array<std::size_t, 3>>;
 
 namespace {
@@ -56,12 +59,6 @@ void midpoint_subdivide(std::vector<CAR::Vec3>& points, Triangles& triangles) {
     finer.push_back({ab, bc, ca});
   }
   triangles = std::move(finer);
-}
-
-double median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
 void print_relation(const CAR::Symmetry_relation& r, double diagonal) {

@@ -19,6 +19,8 @@
 #include <functional>
 #include <string>
 
+#include "median.h"
+
 namespace CAR = CGAL::Content_aware_resizing_3;
 using Clock = std::chrono::steady_clock;
 
@@ -34,8 +36,7 @@ double median_ms(
     f();
     ms.push_back(1e3 * std::chrono::duration<double>(Clock::now() - t0).count());
   }
-  std::sort(ms.begin(), ms.end());
-  return ms[ms.size() / 2];
+  return car3_bench::median(ms);
 }
 
 void costs(std::size_t tets, int runs) {
