@@ -70,7 +70,7 @@ struct Solver_options {
   int steps = 1;
   /// local/global iterations in every step; the first global step (uniform
   /// targets) is precomputed, so 1 makes a new target nearly free, while 3
-  /// protect about 20% better at 45-65x the cost (bench/RESULTS.md)
+  /// protect about 35% better at 70-110x the cost (bench/RESULTS.md)
   int iterations = 1;
   /// fit a rotation in the local step (similarity = scale x rotation);
   /// otherwise a pure scale, which suits axis-aligned resizing
