@@ -744,6 +744,7 @@ Update_cost Model_resizer::set_options(Resizing_options options) {
 }
 
 const Resizing_options& Model_resizer::options() const { return m_impl->options; }
+Solver_options Model_resizer::solver_options() const { return m_impl->schedule(); }
 const std::vector<Region_target>& Model_resizer::region_targets() const {
   return m_impl->region_targets;
 }

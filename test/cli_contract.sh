@@ -75,6 +75,7 @@ wheel=box:-0.9,0.452,0,-0.4,0.7,0.5  # the rear left wheel, not the body beside 
   --rotate "$wheel" 0,1,0,20 --tets 15000 --report turnrep --quiet 2>err.txt
 check "rotate runs: $(cat err.txt)" test $? -eq 0
 check "rotation reported" grep -q '"option": "--rotate"' turnrep/report.json
+check "rotation-aware iterations reported" grep -q '"rotations": true' turnrep/report.json
 number() {  # number KEY FILE: the first value of "KEY" in a report
   grep -o "\"$1\": [-0-9.e+]*" "$2" | head -1 | cut -d' ' -f2
 }

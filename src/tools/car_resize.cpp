@@ -335,6 +335,7 @@ struct Step_record {
   CAR::Vec3 scale;
   CAR::Resizing_result result;
   double factor_seconds = 0;
+  CAR::Solver_options solver;  ///< as used: a turned region iterates with rotations
   CAR::cli::Json targets = CAR::cli::Json::array();
 };
 
@@ -478,7 +479,8 @@ int run(const CAR::cli::Options& o) {
                                   step_targets(o, k, target_regions));
     }
     const std::vector<CAR::Region_target>& targets = resizer.region_targets();
-    Step_record step{scales[k], resizer.resize(scales[k]), resizer.timings().factor, Json::array()};
+    Step_record step{scales[k], resizer.resize(scales[k]), resizer.timings().factor,
+                     resizer.solver_options(), Json::array()};
     std::size_t index = 0;
     for (std::size_t r = 0; r < o.region_targets.size(); ++r) {
       if (o.region_targets[r].step != k) continue;
@@ -535,6 +537,8 @@ int run(const CAR::cli::Options& o) {
                          .set("retries", step.result.retries_used)
                          .set("factor_s", step.factor_seconds)
                          .set("solve_s", step.result.mesh.solve_seconds)
+                         .set("iterations", step.solver.iterations)
+                         .set("rotations", step.solver.rotations)
                          .set("region_targets", step.targets));
     }
     report.set("steps", step_list);

@@ -23,6 +23,7 @@ class Json {
   Json(double v);
   Json(std::size_t v) : Json(double(v)) {}
   Json(int v) : Json(double(v)) {}
+  Json(bool v) : m_kind(Kind::literal), m_literal(v ? "true" : "false") {}
   Json(const std::string& s);
   Json(const char* s) : Json(std::string(s)) {}
   Json(const Vec3& v);

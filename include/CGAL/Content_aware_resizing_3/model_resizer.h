@@ -180,6 +180,9 @@ class Model_resizer {
   /// replaces the options, rebuilding only what they change
   Update_cost set_options(Resizing_options options);
   const Resizing_options& options() const;
+  /// the solver options in use: the options', with rotation-aware
+  /// iterations (at least 2) while a region target turns its region
+  Solver_options solver_options() const;
   const std::vector<Region_target>& region_targets() const;
   /// a resizer of `result`'s model, for resizing it again (the paper's
   /// repeated resizing, its Fig. 13): the protective mesh as `result`
