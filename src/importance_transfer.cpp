@@ -101,8 +101,7 @@ std::vector<double> transfer_importance_mean_value(
     std::vector<std::size_t> candidate_vertex;
     for (std::size_t v = 0; v < mesh.points.size(); ++v) {
       const Vec3& p = mesh.points[v];
-      if (p[0] >= box.min[0] && p[0] <= box.max[0] && p[1] >= box.min[1] && p[1] <= box.max[1] &&
-          p[2] >= box.min[2] && p[2] <= box.max[2]) {
+      if (box.contains(p)) {
         candidates.push_back(p);
         candidate_vertex.push_back(v);
       }

@@ -413,16 +413,13 @@ struct Model_resizer::Impl {
   /// left as it was
   template <class Change>
   void rebuild_system(Change&& change, bool transfer_too) {
-    Impl saved;
-    saved.options = options;
-    saved.importance = importance;
-    saved.region_targets = region_targets;
-    saved.mesh_importance = mesh_importance;
-    saved.extent_points = extent_points;
-    saved.region_constraints = region_constraints;
-    saved.symmetry_constraints = symmetry_constraints;
-    saved.symmetry_uses = symmetry_uses;
-    saved.timings = timings;
+    // what the rebuild may change (the solver is only replaced on success)
+    auto state = [this] {
+      return std::tie(options, importance, region_targets, mesh_importance, extent_points,
+                      region_constraints, symmetry_constraints, symmetry_uses, timings);
+    };
+    auto saved = std::apply([](const auto&... member) { return std::make_tuple(member...); },
+                            state());
     try {
       change();
       if (transfer_too) transfer();
@@ -430,15 +427,7 @@ struct Model_resizer::Impl {
       prepare_symmetries();
       factor();
     } catch (...) {
-      options = std::move(saved.options);
-      importance = std::move(saved.importance);
-      region_targets = std::move(saved.region_targets);
-      mesh_importance = std::move(saved.mesh_importance);
-      extent_points = std::move(saved.extent_points);
-      region_constraints = std::move(saved.region_constraints);
-      symmetry_constraints = std::move(saved.symmetry_constraints);
-      symmetry_uses = std::move(saved.symmetry_uses);
-      timings = saved.timings;
+      state() = std::move(saved);
       throw;
     }
   }
@@ -597,10 +586,8 @@ void Model_resizer::Impl::prepare_symmetries() {
     neighbourhoods.push_back(bounding_box(region).enlarged(0.5));
   }
   auto near_a_region = [&](const Vec3& p) {
-    return std::any_of(neighbourhoods.begin(), neighbourhoods.end(), [&](const Axis_box& b) {
-      return p[0] >= b.min[0] && p[0] <= b.max[0] && p[1] >= b.min[1] && p[1] <= b.max[1] &&
-             p[2] >= b.min[2] && p[2] <= b.max[2];
-    });
+    return std::any_of(neighbourhoods.begin(), neighbourhoods.end(),
+                       [&](const Axis_box& b) { return b.contains(p); });
   };
   std::size_t mixing_left_out = 0;
   for (const Symmetry_relation& r : symmetries) {
@@ -629,9 +616,7 @@ void Model_resizer::Impl::prepare_symmetries() {
       ends.push_back(q);
     }
     for (const Vec3& p : ends)
-      for (int a = 0; a < 3; ++a)
-        if (!(p[a] >= mesh.box.min[a] && p[a] <= mesh.box.max[a]))
-          throw Input_error("a symmetric pair lies outside the protective box");
+      if (!mesh.box.contains(p)) throw Input_error("a symmetric pair lies outside the protective box");
     const Embedding e = embed_points(mesh, neighbors, ends);
     Symmetry_constraint k{r, {}, options.symmetry_weight * r.weight};
     for (std::size_t i = 0; i < r.pairs.size(); ++i)
@@ -771,12 +756,7 @@ Model_resizer Model_resizer::continued(const Resizing_result& result,
   n.mesh = m.mesh;
   n.mesh.points = result.mesh.positions;
   n.mesh.box = m.mesh.box.scaled(result.box_scale);
-  n.mesh.min_dihedral_deg = 180;
-  for (const auto& t : n.mesh.tets) {
-    const auto& P = n.mesh.points;
-    n.mesh.min_dihedral_deg =
-        std::min(n.mesh.min_dihedral_deg, min_dihedral_angle_deg(P[t[0]], P[t[1]], P[t[2]], P[t[3]]));
-  }
+  n.mesh.min_dihedral_deg = min_dihedral_angle_deg(n.mesh);
   // A mirror stays only if the deformed mesh is still its mirror image
   // within 1e-4 of the diagonal, the residual a kept symmetry is allowed
   // (the car's mesh at 1.3 1 1 is symmetric to 4e-5 about x, 3e-13 about
@@ -829,9 +809,8 @@ std::vector<Vec3> Model_resizer::carry(const std::vector<Vec3>& points,
                                        const Resizing_result& result) const {
   const Impl& m = *m_impl;
   for (const Vec3& p : points)
-    for (int a = 0; a < 3; ++a)
-      if (!(p[a] >= m.mesh.box.min[a] && p[a] <= m.mesh.box.max[a]))
-        throw Input_error("a carried point lies outside the protective box (raise the margin)");
+    if (!m.mesh.box.contains(p))
+      throw Input_error("a carried point lies outside the protective box (raise the margin)");
   return embed_points(m.mesh, m.neighbors, points).interpolate(m.mesh, result.mesh.positions);
 }
 
@@ -852,10 +831,11 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
   std::size_t linear_iterations = 0;
   // One solve at `box_scale` into r; returns whether the extent is met,
   // and sets `next` to the secant step (`previous`: the last solve of this
-  // kind, or none)
+  // kind, or none) and `extent` to the model's extent
   struct Sample {
     Vec3 box_scale, extent;
   };
+  Vec3 extent;
   auto solve_at = [&](const Vec3& box_scale, bool first_step_only,
                       const std::optional<Sample>& previous, Vec3& next) {
     r.mesh = solver.solve(box_scale, motions, first_step_only);
@@ -869,6 +849,7 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
     ++r.solves;
     r.box_scale = box_scale;
     const Axis_box got = extent_box(r.points);
+    extent = {got.extent(0), got.extent(1), got.extent(2)};
     bool converged = true;
     next = box_scale;
     for (int a = 0; a < 3; ++a) {
@@ -887,10 +868,6 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
     }
     return converged;
   };
-  auto extent_of = [&] {
-    const Axis_box got = extent_box(r.points);
-    return Vec3{got.extent(0), got.extent(1), got.extent(2)};
-  };
 
   Vec3 box_scale = scale, next;
   std::optional<Sample> previous;
@@ -903,7 +880,7 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
   if (schedule.energy == Energy::similarity && (schedule.iterations > 1 || schedule.steps > 1)) {
     for (int it = 0; it < options.extent_iterations; ++it) {
       if (solve_at(box_scale, true, previous, next) || r.mesh.inverted_tets > 0) break;
-      previous = Sample{box_scale, extent_of()};
+      previous = Sample{box_scale, extent};
       box_scale = next;
     }
     previous.reset();
@@ -912,7 +889,7 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
     const bool converged = solve_at(box_scale, false, previous, next);
     if (r.mesh.inverted_tets > 0 && it > 0) break;  // `last_valid` is the last fold-free one
     if (converged || r.mesh.inverted_tets > 0 || it + 1 == options.extent_iterations) break;
-    previous = Sample{box_scale, extent_of()};
+    previous = Sample{box_scale, extent};
     box_scale = next;
     last_valid = std::move(r);  // its vectors are replaced by the next solve
   }

@@ -218,6 +218,15 @@ double min_dihedral_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c, const
   return smallest;
 }
 
+double min_dihedral_angle_deg(const Protective_mesh& mesh) {
+  double smallest = 180;
+  for (const auto& t : mesh.tets) {
+    const auto& P = mesh.points;
+    smallest = std::min(smallest, min_dihedral_angle_deg(P[t[0]], P[t[1]], P[t[2]], P[t[3]]));
+  }
+  return smallest;
+}
+
 Protective_mesh make_protective_mesh(const Axis_box& box, double model_diagonal,
                                      const std::vector<Vec3>& samples,
                                      const std::vector<double>& sample_importance,
@@ -275,13 +284,11 @@ Protective_mesh make_protective_mesh(const Axis_box& box, double model_diagonal,
   snap_to_box_faces(mesh, box);  // the reflected min faces, within rounding of the max ones
 
   double volume = 0;
-  mesh.min_dihedral_deg = 180;
   for (const auto& t : mesh.tets) {
     const auto& P = mesh.points;
     volume += signed_volume(P[t[0]], P[t[1]], P[t[2]], P[t[3]]);
-    mesh.min_dihedral_deg =
-        std::min(mesh.min_dihedral_deg, min_dihedral_angle_deg(P[t[0]], P[t[1]], P[t[2]], P[t[3]]));
   }
+  mesh.min_dihedral_deg = min_dihedral_angle_deg(mesh);
   const double box_volume = box.extent(0) * box.extent(1) * box.extent(2);
   if (mesh.tets.empty() || std::abs(volume - box_volume) > 1e-8 * box_volume) {
     std::ostringstream what;  // relative, so that huge or tiny models give a short line

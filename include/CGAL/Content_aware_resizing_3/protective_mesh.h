@@ -78,6 +78,9 @@ double signed_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
 /// smallest dihedral angle of a tetrahedron, in degrees
 double min_dihedral_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
+/// smallest dihedral angle over the tetrahedra of `mesh`, in degrees (180 if none)
+double min_dihedral_angle_deg(const Protective_mesh& mesh);
+
 }  // namespace Content_aware_resizing_3
 }  // namespace CGAL
 

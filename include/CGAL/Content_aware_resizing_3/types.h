@@ -31,6 +31,12 @@ struct Axis_box {
   Axis_box enlarged(double fraction) const;
   /// the box scaled by `scale[a]` along each axis about its centre
   Axis_box scaled(const Vec3& scale) const;
+  /// whether `p` lies in the box, faces included (false for NaN coordinates)
+  bool contains(const Vec3& p) const {
+    for (int a = 0; a < 3; ++a)
+      if (!(p[a] >= min[a] && p[a] <= max[a])) return false;
+    return true;
+  }
 };
 
 /// the bounding box of `points`; throws `std::invalid_argument` if empty
