@@ -7,6 +7,10 @@ packages=(
   build-essential cmake pkg-config
   libcgal-dev libeigen3-dev libtbb-dev libboost-dev
   libgmp-dev libmpfr-dev libsuitesparse-dev
+  # OpenBLAS for CHOLMOD instead of the reference BLAS: factor 2.9x and
+  # back-substitution 2.3x faster; the serial build, as the threaded one
+  # was slower next to TBB's threads (bench/RESULTS.md, "BLAS under CHOLMOD")
+  libopenblas0-serial
   libpng-dev
   libgtest-dev googletest
 )

@@ -836,9 +836,13 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
     Vec3 box_scale, extent;
   };
   Vec3 extent;
-  auto solve_at = [&](const Vec3& box_scale, bool first_step_only,
-                      const std::optional<Sample>& previous, Vec3& next) {
-    r.mesh = solver.solve(box_scale, motions, first_step_only);
+  // the iterated solve the corrections rescale (`Resizing_solver::rescaled`)
+  std::optional<Solve_result> iterated;
+  enum class Kind { first_step, full, rescale };
+  auto solve_at = [&](const Vec3& box_scale, Kind kind, const std::optional<Sample>& previous,
+                      Vec3& next) {
+    r.mesh = kind == Kind::rescale ? solver.rescaled(*iterated, box_scale)
+                                   : solver.solve(box_scale, motions, kind == Kind::first_step);
     solve_seconds += r.mesh.solve_seconds;
     linear_iterations += r.mesh.linear_iterations;
     r.mesh.solve_seconds = solve_seconds;  // all the solves this target took
@@ -871,22 +875,26 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
 
   Vec3 box_scale = scale, next;
   std::optional<Sample> previous;
-  // An iterated solve is several global steps: the box is first corrected
+  // An iterated solve is several global steps. The box is first corrected
   // on the first global step alone (precomputed, about 1 ms on 46k tets),
-  // and the iterated solves start from there (a turned region's target:
-  // 89 -> 48 ms on the barbell's 46k tets with the faster local step;
-  // bench/RESULTS.md)
+  // then solved iterated once, and then corrected by rescaling that solve's
+  // last global step, which is linear in the box (a turned region's target
+  // on the barbell's 46k tets: 48 -> 17 ms; bench/RESULTS.md)
   const Solver_options& schedule = solver.options();
-  if (schedule.energy == Energy::similarity && (schedule.iterations > 1 || schedule.steps > 1)) {
+  const bool is_iterated =
+      schedule.energy == Energy::similarity && (schedule.iterations > 1 || schedule.steps > 1);
+  if (is_iterated) {
     for (int it = 0; it < options.extent_iterations; ++it) {
-      if (solve_at(box_scale, true, previous, next) || r.mesh.inverted_tets > 0) break;
+      if (solve_at(box_scale, Kind::first_step, previous, next) || r.mesh.inverted_tets > 0) break;
       previous = Sample{box_scale, extent};
       box_scale = next;
     }
     previous.reset();
   }
   for (int it = 0; it < options.extent_iterations; ++it) {
-    const bool converged = solve_at(box_scale, false, previous, next);
+    const bool converged =
+        solve_at(box_scale, it > 0 && is_iterated ? Kind::rescale : Kind::full, previous, next);
+    if (it == 0 && is_iterated) iterated = r.mesh;
     if (r.mesh.inverted_tets > 0 && it > 0) break;  // `last_valid` is the last fold-free one
     if (converged || r.mesh.inverted_tets > 0 || it + 1 == options.extent_iterations) break;
     previous = Sample{box_scale, extent};

@@ -264,6 +264,14 @@ struct Resizing_solver::Impl {
   };
   std::array<Axis_system, 3> axis;
 
+  /// `result`'s smallest det J and its count of inverted tetrahedra
+  void measure_folds(Solve_result& result) const {
+    const std::vector<double> dets = deformation_determinants(mesh, result.positions);
+    result.min_det_J = dets.empty() ? 0 : *std::min_element(dets.begin(), dets.end());
+    result.inverted_tets =
+        std::size_t(std::count_if(dets.begin(), dets.end(), [](double d) { return d <= 0; }));
+  }
+
   double symmetry_row_weight(const Symmetry_data& d) const {
     return d.constraint.weight * constraint_scale / double(d.constraint.pairs.size());
   }
@@ -309,18 +317,24 @@ struct Resizing_solver::Impl {
       values(Eigen::Index(f)) = mesh.on_min_face(fixed[f], c) ? box.min[c] : box.max[c];
     return values;
   }
+  // Every global step is linear in the box scale once its targets and
+  // fitted symmetry values are set: the box faces and the rows' rest
+  // asymmetry scale with it. by_box_scale[c] is the solution's change per
+  // unit of scale[c], with the asymmetry the iterations use.
+  std::array<Eigen::VectorXd, 3> by_box_scale;
+  void precompute_box_scale_response();
+
   // The first global step has uniform targets s0 I (outside the regions),
   // so its solution is s0 * by_uniform_scale + by_box_centre + box_scale *
-  // by_box_scale per coordinate (the last with the rest asymmetry of
-  // diagonal symmetries, which scales with the box), plus, per region,
-  // d_c * by_destination + M[c,:] . by_linear: precomputed once, it makes
-  // that step a few axpys.
+  // by_box_scale per coordinate (exact when no symmetry mixes the axes: the
+  // only case where it is used), plus, per region, d_c * by_destination +
+  // M[c,:] . by_linear: precomputed once, it makes that step a few axpys.
   struct Region_basis {
     Eigen::VectorXd by_destination;
     std::array<Eigen::VectorXd, 3> by_linear;
   };
   struct First_step_basis {
-    Eigen::VectorXd by_uniform_scale, by_box_centre, by_box_scale;
+    Eigen::VectorXd by_uniform_scale, by_box_centre;
     std::vector<Region_basis> regions;
   };
   std::array<First_step_basis, 3> first_step;
@@ -428,7 +442,26 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
     s.solver->compute(A);
     factor_seconds += seconds_since(tf);
   }
+  precompute_box_scale_response();
   if (options.energy == Energy::similarity) precompute_first_step();
+}
+
+void Resizing_solver::Impl::precompute_box_scale_response() {
+  // the paper's step keeps every rest map; the iterations keep the diagonal
+  // ones and refit the others (symmetry_values)
+  Symmetry_values asymmetry = rest_asymmetry;
+  if (options.energy == Energy::similarity)
+    for (std::size_t r = 0; r < symmetries.size(); ++r)
+      if (!symmetries[r].rest_linear.isDiagonal(1e-12)) asymmetry[r] = fitted_rest_asymmetry[r];
+  for (int c = 0; c < 3; ++c) {
+    const Axis_system& s = axis[c];
+    const Eigen::VectorXd centre =
+        Eigen::VectorXd::Constant(Eigen::Index(s.fixed_vertices.size()), mesh.box.center(c));
+    Eigen::VectorXd rhs = Eigen::VectorXd::Zero(Eigen::Index(s.unknowns));
+    add_symmetry_rhs(c, asymmetry, rhs);
+    by_box_scale[c] = s.solver->solve(s.free_part(rhs) - s.free_fixed * (face_values(c, mesh.box) - centre));
+    precompute_iterations += s.solver->iterations();
+  }
 }
 
 void Resizing_solver::Impl::prepare_regions() {
@@ -579,7 +612,6 @@ void Resizing_solver::Impl::precompute_first_step() {
     // fixed values are centre + box_scale * (face coordinate - centre)
     const Eigen::VectorXd centre =
         Eigen::VectorXd::Constant(Eigen::Index(s.fixed_vertices.size()), mesh.box.center(c));
-    const Eigen::VectorXd offset = face_values(c, mesh.box) - centre;
     auto solve = [&](const Eigen::VectorXd& b) {
       Eigen::VectorXd x = s.solver->solve(b);
       precompute_iterations += s.solver->iterations();
@@ -587,9 +619,6 @@ void Resizing_solver::Impl::precompute_first_step() {
     };
     first_step[c].by_uniform_scale = solve(s.free_part(content_rhs(c, identity)));
     first_step[c].by_box_centre = solve(-(s.free_fixed * centre));
-    Eigen::VectorXd asymmetry = Eigen::VectorXd::Zero(Eigen::Index(s.unknowns));
-    add_symmetry_rhs(c, rest_asymmetry, asymmetry);
-    first_step[c].by_box_scale = solve(s.free_part(asymmetry) - s.free_fixed * offset);
     // a region's rows are linear in its destination and in row c of its
     // linear part: one solve for each of the four
     for (std::size_t r = 0; r < regions.size(); ++r) {
@@ -621,7 +650,7 @@ void Resizing_solver::Impl::first_global_step(const Vec3& scale, double uniform_
     const Axis_system& s = axis[c];
     const First_step_basis& b = first_step[c];
     Eigen::VectorXd solution =
-        uniform_scale * b.by_uniform_scale + b.by_box_centre + scale[c] * b.by_box_scale;
+        uniform_scale * b.by_uniform_scale + b.by_box_centre + scale[c] * by_box_scale[c];
     for (std::size_t r = 0; r < regions.size(); ++r) {
       solution += motions[r].destination[c] * b.regions[r].by_destination;
       for (int j = 0; j < 3; ++j)
@@ -733,6 +762,7 @@ Solve_result Resizing_solver::solve(const Vec3& scale, const std::vector<Region_
     throw std::invalid_argument("Resizing_solver::solve: one motion per region expected");
   const auto t0 = std::chrono::steady_clock::now();
   Solve_result result;
+  result.box_scale = scale;
   std::vector<Vec3>& x = result.positions;
   x = m.mesh.points;
   const double smallest_scale = 1e-2 * std::min({scale[0], scale[1], scale[2]});
@@ -781,10 +811,30 @@ Solve_result Resizing_solver::solve(const Vec3& scale, const std::vector<Region_
     }
   }
   result.solve_seconds = seconds_since(t0);
-  const std::vector<double> dets = deformation_determinants(m.mesh, x);
-  result.min_det_J = dets.empty() ? 0 : *std::min_element(dets.begin(), dets.end());
-  result.inverted_tets = std::size_t(std::count_if(dets.begin(), dets.end(),
-                                                   [](double d) { return d <= 0; }));
+  m.measure_folds(result);
+  return result;
+}
+
+Solve_result Resizing_solver::rescaled(const Solve_result& solved, const Vec3& scale) const {
+  const Impl& m = *m_impl;
+  if (solved.positions.size() != m.mesh.points.size())
+    throw std::invalid_argument("Resizing_solver::rescaled: not a solve of this mesh");
+  const auto t0 = std::chrono::steady_clock::now();
+  Solve_result result;
+  result.box_scale = scale;
+  result.positions = solved.positions;
+  for (int c = 0; c < 3; ++c) {
+    const Impl::Axis_system& s = m.axis[c];
+    const double change = scale[c] - solved.box_scale[c];
+    for (std::size_t i = 0; i < s.free_unknowns.size(); ++i)
+      if (s.free_unknowns[i] < result.positions.size())
+        result.positions[s.free_unknowns[i]][c] += change * m.by_box_scale[c](Eigen::Index(i));
+    const Eigen::VectorXd fixed = m.face_values(c, m.mesh.box.scaled(scale));
+    for (std::size_t f = 0; f < s.fixed_vertices.size(); ++f)
+      result.positions[s.fixed_vertices[f]][c] = fixed(Eigen::Index(f));
+  }
+  result.solve_seconds = seconds_since(t0);
+  m.measure_folds(result);
   return result;
 }
 

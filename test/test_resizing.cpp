@@ -73,6 +73,29 @@ class Barbell : public ::testing::Test {
     EXPECT_GT(r.mesh.min_det_J, 0);
     return measure(scene->soup.points, r.points, *triangles, *importance, scale);
   }
+  // the mirror about x = 0, paired at the left half's points
+  static CAR::Symmetry_constraint mirror() {
+    const CAR::Protective_mesh& mesh = resizer->protective_mesh();
+    CAR::Symmetry_constraint mirror;
+    std::vector<CAR::Vec3> ends;
+    for (const CAR::Vec3& p : scene->soup.points)
+      if (p[0] < -0.5) {
+        ends.push_back(p);
+        ends.push_back({-p[0], p[1], p[2]});
+      }
+    const CAR::Embedding e = CAR::embed_points(mesh, CAR::tet_neighbors(mesh.tets), ends);
+    for (std::size_t i = 0; i < ends.size(); i += 2)
+      mirror.pairs.push_back({CAR::Embedded_point{mesh.tets[e.tet[i]], e.weights[i]},
+                              CAR::Embedded_point{mesh.tets[e.tet[i + 1]], e.weights[i + 1]}});
+    return mirror;
+  }
+  static double largest_difference(const CAR::Solve_result& a, const CAR::Solve_result& b) {
+    double difference = 0;
+    for (std::size_t v = 0; v < a.positions.size(); ++v)
+      for (int c = 0; c < 3; ++c)
+        difference = std::max(difference, std::abs(a.positions[v][c] - b.positions[v][c]));
+    return difference;
+  }
   static CAR::Scene* scene;
   static std::vector<double>* importance;
   static std::vector<std::array<std::size_t, 3>>* triangles;
@@ -196,17 +219,6 @@ TEST_F(Barbell, RotationAwareLocalGlobalIterationsProtectAsWell) {
 // in the symmetry term adds an affine unknown, which starts from 0.
 TEST_F(Barbell, TheLinearSolversAgreeAndTheWarmStartSavesIterations) {
   const CAR::Protective_mesh& mesh = resizer->protective_mesh();
-  CAR::Symmetry_constraint mirror;  // about x = 0, the left half's points
-  std::vector<CAR::Vec3> ends;
-  for (const CAR::Vec3& p : scene->soup.points)
-    if (p[0] < -0.5) {
-      ends.push_back(p);
-      ends.push_back({-p[0], p[1], p[2]});
-    }
-  const CAR::Embedding e = CAR::embed_points(mesh, CAR::tet_neighbors(mesh.tets), ends);
-  for (std::size_t i = 0; i < ends.size(); i += 2)
-    mirror.pairs.push_back({CAR::Embedded_point{mesh.tets[e.tet[i]], e.weights[i]},
-                            CAR::Embedded_point{mesh.tets[e.tet[i + 1]], e.weights[i + 1]}});
   auto solve = [&](CAR::Linear_solver linear_solver, bool warm_start) {
     CAR::Solver_options options;
     options.iterations = 3;
@@ -214,7 +226,7 @@ TEST_F(Barbell, TheLinearSolversAgreeAndTheWarmStartSavesIterations) {
     options.linear_solver = linear_solver;
     options.pcg_warm_start = warm_start;
     const CAR::Resizing_solver solver(mesh, resizer->mesh_importance(), 1000, {}, options,
-                                      {mirror});
+                                      {mirror()});
     EXPECT_STREQ(solver.factorization_name(), CAR::linear_solver_name(linear_solver));
     EXPECT_EQ(solver.precompute_iterations() > 0, linear_solver == CAR::Linear_solver::pcg);
     return solver.solve({1.5, 1.2, 1}, {});
@@ -235,13 +247,42 @@ TEST_F(Barbell, TheLinearSolversAgreeAndTheWarmStartSavesIterations) {
   // for rounding and conditioning, and still fails the loose warm solve.
   const double d = mesh.box.diagonal();
   for (const CAR::Solve_result& r : others) {
-    double difference = 0;
-    for (std::size_t v = 0; v < mesh.points.size(); ++v)
-      for (int a = 0; a < 3; ++a)
-        difference = std::max(difference, std::abs(r.positions[v][a] - ldlt.positions[v][a]));
-    EXPECT_LT(difference, 1e-6 * d);
+    EXPECT_LT(largest_difference(r, ldlt), 1e-6 * d);
     EXPECT_EQ(r.inverted_tets, 0u);
   }
+}
+
+// The global step is linear in the box scale once its targets are set, so
+// rescaling a solve is exact where the targets stay: the paper's energy
+// (none), and the precomputed first step while the smallest factor, its
+// uniform target, stays. An iterated solve's local targets do change with
+// the box, so there a rescale is only near a fresh solve.
+TEST_F(Barbell, ARescaledSolveIsTheSolveAtTheNewBoxWhereTheTargetsStay) {
+  const CAR::Protective_mesh& mesh = resizer->protective_mesh();
+  const double d = mesh.box.diagonal();
+  const CAR::Vec3 from{1.5, 1, 1.05}, to{1.56, 1, 1.1};
+  CAR::Solver_options paper;
+  paper.energy = CAR::Energy::paper;
+  for (const CAR::Solver_options& options : {paper, CAR::Solver_options()}) {
+    const CAR::Resizing_solver solver(mesh, resizer->mesh_importance(), 1000, {}, options,
+                                      {mirror()});
+    const CAR::Solve_result rescaled = solver.rescaled(solver.solve(from), to);
+    EXPECT_EQ(rescaled.box_scale, to);
+    EXPECT_LT(largest_difference(rescaled, solver.solve(to)), 1e-9 * d);
+  }
+  CAR::Solver_options iterated;
+  iterated.iterations = 3;
+  iterated.steps = 2;
+  iterated.rotations = true;
+  const CAR::Resizing_solver solver(mesh, resizer->mesh_importance(), 1000, {}, iterated,
+                                    {mirror()});
+  const CAR::Solve_result solved = solver.solve(from);
+  EXPECT_EQ(largest_difference(solver.rescaled(solved, from), solved), 0);
+  const CAR::Solve_result rescaled = solver.rescaled(solved, to), fresh = solver.solve(to);
+  const double moved = largest_difference(solved, fresh);
+  RecordProperty("rescaled_vs_fresh", std::to_string(largest_difference(rescaled, fresh) / moved));
+  EXPECT_LT(largest_difference(rescaled, fresh), 0.1 * moved);
+  EXPECT_EQ(rescaled.inverted_tets, 0u);
 }
 
 TEST_F(Barbell, APcgShortOfItsToleranceIsAFailureNotAResult) {

@@ -70,7 +70,7 @@ struct Solver_options {
   int steps = 1;
   /// local/global iterations in every step; the first global step (uniform
   /// targets) is precomputed, so 1 makes a new target nearly free, while 3
-  /// protect about 35% better at 70-110x the cost (bench/RESULTS.md)
+  /// protect 20-25% better at about 20x the cost (bench/RESULTS.md)
   int iterations = 1;
   /// fit a rotation in the local step (similarity = scale x rotation);
   /// otherwise a pure scale, which suits axis-aligned resizing
@@ -150,6 +150,7 @@ struct Symmetry_constraint {
 /// Outcome of one solve.
 struct Solve_result {
   std::vector<Vec3> positions;  ///< new position of every protective-mesh vertex
+  Vec3 box_scale{{1, 1, 1}};    ///< the scale of the box it solved for
   double min_det_J = 0;         ///< smallest det of a tetrahedron's deformation gradient
   std::size_t inverted_tets = 0;  ///< tetrahedra with det J <= 0
   double solve_seconds = 0;
@@ -194,6 +195,15 @@ class Resizing_solver {
   /// solve.
   Solve_result solve(const Vec3& scale, const std::vector<Region_motion>& motions = {},
                      bool first_step_only = false) const;
+
+  /// `solved`'s last global step again for the box `mesh.box.scaled(scale)`,
+  /// with the content targets and fitted symmetry values of its local step
+  /// kept: that step is linear in the box scale, so this is exact and costs
+  /// one vector update per axis, which makes the model's extent correction
+  /// of an iterated solve cheap. Equal to `solve(scale, motions)` for the
+  /// paper's energy (one global step, no targets); otherwise close to it
+  /// when `scale` is near `solved.box_scale`.
+  Solve_result rescaled(const Solve_result& solved, const Vec3& scale) const;
 
   /// changes how `solve()` iterates: the options' `steps`, `iterations` and
   /// `rotations`, which the factorisation does not depend on
