@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <sstream>
 #include <tuple>
 
 namespace CGAL {
@@ -224,12 +225,20 @@ bool is_global(const Symmetry_relation& r, const std::vector<Vec3>& points,
 
 // The centroid to its place in the resized box, plus the translation; the
 // shape scaled, then turned.
+namespace {
+
+Eigen::Vector3d centroid_of(const std::vector<Vec3>& points, const std::vector<std::size_t>& subset) {
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (std::size_t v : subset) centroid += internal::vec(points[v]);
+  return centroid / double(subset.size());
+}
+
+}  // namespace
+
 Region_motion region_motion(const Region_target& target, const std::vector<Vec3>& points,
                             const Axis_box& model_box, const Vec3& scale) {
   const Axis_box target_box = model_box.scaled(scale);
-  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
-  for (std::size_t v : target.points) centroid += internal::vec(points[v]);
-  centroid /= double(target.points.size());
+  const Eigen::Vector3d centroid = centroid_of(points, target.points);
   Region_motion m;
   for (int a = 0; a < 3; ++a) {
     m.destination[a] = target_box.center(a) + scale[a] * (centroid(a) - model_box.center(a)) +
@@ -241,9 +250,12 @@ Region_motion region_motion(const Region_target& target, const std::vector<Vec3>
 
 void validate_scale(const Vec3& scale) {
   for (int a = 0; a < 3; ++a)
-    if (!std::isfinite(scale[a]) || !(scale[a] > 0) || scale[a] > 1000)
-      throw Input_error("scale factor " + std::to_string(a + 1) +
-                        " must be finite, positive and at most 1000");
+    if (!std::isfinite(scale[a]) || !(scale[a] > 0) || scale[a] > 1000) {
+      std::ostringstream what;
+      what << "the " << "xyz"[a] << " scale factor (" << scale[a]
+           << ") must be finite, positive and at most 1000";
+      throw Input_error(what.str());
+    }
 }
 
 namespace {
@@ -461,6 +473,13 @@ struct Model_resizer::Impl {
     for (std::size_t v : extent_points) subset.push_back(positions[v]);
     return bounding_box(subset);
   }
+  /// a flat model (no extent on an axis) keeps that coordinate exactly: no
+  /// scale applies to it, and the solve would only add rounding
+  void keep_flat_axes(std::vector<Vec3>& moved) const {
+    for (int a = 0; a < 3; ++a)
+      if (model_box.extent(a) == 0)
+        for (std::size_t i = 0; i < moved.size(); ++i) moved[i][a] = points[i][a];
+  }
   /// `last_valid`: the last fold-free solve, if a later one folded
   Resizing_result solve_to_extent(const Resizing_solver& solver, const Vec3& scale,
                                   std::optional<Resizing_result>& last_valid) const;
@@ -666,10 +685,24 @@ void Model_resizer::Impl::prepare_regions() {
   }
 }
 
+// Throws `Input_error` for a target that leaves the protective box resized
+// to `scale`: the space cannot carry a region outside itself.
 std::vector<Region_motion> Model_resizer::Impl::region_motions(const Vec3& scale) const {
+  const Axis_box reachable = mesh.box.scaled(scale);
   std::vector<Region_motion> motions;
-  for (const Region_target& target : region_targets)
+  for (std::size_t k = 0; k < region_targets.size(); ++k) {
+    const Region_target& target = region_targets[k];
     motions.push_back(region_motion(target, points, model_box, scale));
+    const Region_motion& m = motions.back();
+    const Eigen::Vector3d rest_centroid = centroid_of(points, target.points);
+    for (std::size_t v : target.points) {
+      const Eigen::Vector3d p = internal::vec(m.destination) +
+                                internal::mat(m.linear) * (internal::vec(points[v]) - rest_centroid);
+      if (!reachable.contains(internal::to_vec3(p)))
+        throw Input_error("region target " + std::to_string(k + 1) +
+                          " moves its region out of the protective box (raise --margin)");
+    }
+  }
   return motions;
 }
 
@@ -849,6 +882,7 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
     r.mesh.linear_iterations = linear_iterations;
     const auto t0 = std::chrono::steady_clock::now();
     r.points = embedding.interpolate(mesh, r.mesh.positions);
+    keep_flat_axes(r.points);
     r.interpolate_seconds = seconds_since(t0);
     ++r.solves;
     r.box_scale = box_scale;

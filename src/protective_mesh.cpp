@@ -25,6 +25,9 @@ namespace CGAL {
 namespace Content_aware_resizing_3 {
 namespace {
 
+// degrees: where Mesh_3's perturbation and exudation stop
+constexpr double min_dihedral_bound = 12;
+
 using K = Exact_predicates_inexact_constructions_kernel;
 using Point = K::Point_3;
 using Box_surface = Surface_mesh<Point>;
@@ -233,31 +236,50 @@ Protective_mesh make_protective_mesh(const Axis_box& box, double model_diagonal,
                                      const Protective_mesh_options& options) {
   if (!(options.refinement >= 1)) throw Input_error("refinement must be at least 1");
   if (options.target_tets < 100) throw Input_error("the protective mesh needs at least 100 tets");
+  // Mesh_3 is not scale-free (a model 1e-30 across crashed it), so it meshes
+  // a copy scaled by a power of two, exact both ways, whose box diagonal
+  // lies in [1, 2)
+  int exponent = 0;
+  std::frexp(box.diagonal(), &exponent);
+  const double to_unit = std::ldexp(1.0, 1 - exponent), from_unit = std::ldexp(1.0, exponent - 1);
+  auto unit_point = [&](const Vec3& p) { return Point(p[0] * to_unit, p[1] * to_unit, p[2] * to_unit); };
   std::vector<Point> model_points, important_points;
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    const Point p(samples[i][0], samples[i][1], samples[i][2]);
-    model_points.push_back(p);
-    if (sample_importance[i] >= 0.5) important_points.push_back(p);
+    model_points.push_back(unit_point(samples[i]));
+    if (sample_importance[i] >= 0.5) important_points.push_back(model_points.back());
   }
-  Sizing sizing;
-  sizing.to_model = std::make_shared<Nearest_distance>(model_points);
-  sizing.to_important = std::make_shared<Nearest_distance>(important_points);
-  sizing.grading = options.grading;
-  fit_sizing_to_tet_count(sizing, box, options.target_tets, options.refinement);
-
   // with mirror axes, only the part below each mid-plane is meshed
   Axis_box part = box;
   for (int a = 0; a < 3; ++a)
     if (options.mirror_axes[a]) part.max[a] = box.center(a);
-  Box_surface surface = triangulated_box(part);
+  Axis_box unit_box = box, unit_part = part;
+  for (int a = 0; a < 3; ++a) {
+    unit_box.min[a] *= to_unit, unit_box.max[a] *= to_unit;
+    unit_part.min[a] *= to_unit, unit_part.max[a] *= to_unit;
+  }
+
+  Sizing sizing;
+  sizing.to_model = std::make_shared<Nearest_distance>(model_points);
+  sizing.to_important = std::make_shared<Nearest_distance>(important_points);
+  sizing.grading = options.grading;
+  fit_sizing_to_tet_count(sizing, unit_box, options.target_tets, options.refinement);
+  Box_surface surface = triangulated_box(unit_part);
   Domain domain(surface);
   domain.detect_features();
   namespace p = CGAL::parameters;
   Criteria criteria(p::edge_size = sizing, p::facet_angle = 25, p::facet_size = sizing,
-                    p::facet_distance = 1e-3 * model_diagonal, p::cell_radius_edge_ratio = 3,
+                    p::facet_distance = 1e-3 * model_diagonal * to_unit, p::cell_radius_edge_ratio = 3,
                     p::cell_size = sizing);
-  C3t3 c3t3 =
-      make_mesh_3<C3t3>(domain, criteria, p::perturb(), p::exude(), p::no_lloyd(), p::no_odt());
+  // Perturbation and exudation stop at a smallest dihedral angle of 12
+  // degrees, not after some time: unset, Mesh_3 limits them by the
+  // refinement's own wall time, so the mesh changed with the machine's load
+  // (7763-7769 tets for one input in 8 runs side by side). 12 degrees is what
+  // the time limits reached; without a bound they reach about the same at
+  // twice the time (bench/RESULTS.md).
+  C3t3 c3t3 = make_mesh_3<C3t3>(
+      domain, criteria, p::perturb(p::time_limit = 0, p::sliver_bound = min_dihedral_bound),
+      p::exude(p::time_limit = 0, p::sliver_bound = min_dihedral_bound), p::no_lloyd(),
+      p::no_odt());
 
   Protective_mesh mesh;
   mesh.box = part;
@@ -266,7 +288,7 @@ Protective_mesh make_protective_mesh(const Axis_box& box, double model_diagonal,
     auto [it, inserted] = index.emplace(v, mesh.points.size());
     if (inserted) {
       const Point& q = v->point().point();
-      mesh.points.push_back({q.x(), q.y(), q.z()});
+      mesh.points.push_back({q.x() * from_unit, q.y() * from_unit, q.z() * from_unit});
     }
     return it->second;
   };

@@ -116,13 +116,21 @@ vertices tv.off > whole_in.txt
 check "the parts are the whole file" cmp -s parts_in.txt whole_in.txt
 check "parts resize as the whole file, carried in the same run ($(max_difference carried.txt from_parts.txt))" \
   below "$(max_difference carried.txt from_parts.txt)" 1e-12
-# A separate run of the whole file meshes its protective mesh again, and
-# Mesh_3 differs from process to process (8 runs of this command: at least 5 meshes
-# of 7763-7769 tets, results up to 0.029 apart, 1.2% of the diagonal, when
-# run side by side; issue 8), so this only checks that it is the same scene.
+# A separate run of the whole file meshes its protective mesh again, the
+# same mesh as the run is deterministic: the same result, bit for bit.
 vertices tv_whole.off > from_whole.txt
-check "a separate run of the whole file agrees roughly ($(max_difference from_parts.txt from_whole.txt))" \
-  below "$(max_difference from_parts.txt from_whole.txt)" 0.1
+check "a separate run of the whole file lands on the parts ($(max_difference from_parts.txt from_whole.txt))" \
+  test "$(max_difference from_parts.txt from_whole.txt)" = 0
+check "a separate run of the whole file writes the same file" cmp -s tvout/tv_copy.off tv_whole.off
+
+# --- determinism: the same command gives the same file, also run side by
+# side (under load Mesh_3 used to optimise for as long as it had refined:
+# 7763-7769 tets for this command in 8 parallel runs)
+for k in 1 2 3; do
+  "$CAR_RESIZE" tv.off -o "tv_again$k.off" --scale 1.5 1 1 --tets 8000 --quiet &
+done
+wait
+for k in 1 2 3; do check "run $k side by side: the same file" cmp -s "tv_again$k.off" tv_whole.off; done
 check "inputs unchanged" cmp -s tv.off tv_copy.off
 
 # --- bad input: exit 2, one line on stderr, no output file
@@ -190,6 +198,31 @@ bad "analyze and -o"    barbell.off --analyze --report r2 -o out.off
 printf 'OFF\n4 1 0\n0 0 0\n1e200 0 0\n0 1e200 0\n0 0 1e200\n3 0 1 2\n' > huge.off
 bad "coordinates 1e200" huge.off -o out.off --scale 1.5 1 1
 bad "coordinates 1e200, analysis" huge.off --analyze --report r3
+head -c 3000 barbell.off > truncated.off
+bad "truncated file"    truncated.off -o out.off --scale 1 1 1
+cp barbell.off barbell.xyz
+bad "unknown input ext" barbell.xyz -o out.off --scale 1 1 1
+printf 'OFF\n1 0 0\n0 0 0\n' > point.off
+bad "a single point"    point.off -o out.off --scale 1 1 1
+bad "absurd scale"      barbell.off -o out.off --scale 1 1001 1
+check "absurd scale: names the axis and value" grep -q "the y scale factor (1001)" err.txt
+bad "unwritable output" barbell.off -o /proc/out.off --scale 1 1 1
+check "unwritable output: names the output" grep -q "/proc/out.off: cannot be written" err.txt
+bad "region moved out of the box" barbell.off -o out.off --scale 1 1 1 --tets 2000 \
+  --translate component:1 100,0,0
+check "region moved out of the box: says so" grep -q "out of the protective box" err.txt
+# --- extreme but valid models resize: tiny, huge, flat, duplicated vertices
+printf 'OFF\n4 2 0\n0 0 0\n1e-30 0 0\n0 1e-30 0\n0 0 1e-30\n3 0 1 2\n3 0 1 3\n' > tiny.off
+printf 'OFF\n4 2 0\n0 0 0\n1e30 0 0\n0 1e30 0\n0 0 1e30\n3 0 1 2\n3 0 1 3\n' > large.off
+printf 'OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n' > flat.off
+printf 'OFF\n6 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 0\n1 0 0\n0 0 1\n3 0 1 2\n3 3 4 5\n' > dup.off
+for m in tiny large flat dup; do
+  "$CAR_RESIZE" $m.off -o "${m}_out.off" --scale 1.5 1 1.2 --tets 2000 --quiet 2>err.txt
+  check "$m model resizes: $(cat err.txt)" test $? -eq 0
+done
+check "tiny model: x extent 1.5e-30" awk 'NR > 3 && NF == 3 { if ($1 < lo) lo = $1; if ($1 > hi) hi = $1 }
+  END { d = hi - lo - 1.5e-30; exit !(d < 1e-33 && d > -1e-33) }' tiny_out.off
+check "flat model: stays exactly flat" awk 'NR > 3 && NF == 3 && $3 != 0 { bad = 1 } END { exit bad }' flat_out.off
 # the report's importance.ply is a model; given back as input with the same
 # report folder it must not be overwritten
 "$CAR_RESIZE" barbell.off --analyze --report clobber --quiet
@@ -241,7 +274,7 @@ check "report over an --also input: says so" grep -q "report would overwrite the
 check "report over an --also input: input unchanged" cmp -s clobber2/importance.ply barbell.off
 # --- no valid result: a fold that survives every retry exits 1, writes nothing
 rm -f out.off
-"$CAR_RESIZE" barbell.off -o out.off --scale 0.05 20 1 "${spheres[@]}" --contrast 1000000 \
+"$CAR_RESIZE" barbell.off -o out.off --scale 0.01 100 1 "${spheres[@]}" --contrast 1000000 \
   --tets 2000 --symmetry none --quiet 2>err.txt
 rc=$?
 check "fold-over: exit 1 (got $rc)" test $rc -eq 1

@@ -10,6 +10,7 @@
 #include <CGAL/Content_aware_resizing_3/quality.h>
 #include <CGAL/Content_aware_resizing_3/resize.h>
 #include <CGAL/Content_aware_resizing_3/scene_generator.h>
+#include <CGAL/Content_aware_resizing_3/symmetry_detection.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <gtest/gtest.h>
@@ -17,6 +18,7 @@
 #include "cgal_sample_data.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace CAR = CGAL::Content_aware_resizing_3;
 
@@ -373,6 +375,34 @@ TEST(Resizing, SurfaceMeshEntryPointsMoveTheVerticesInPlace) {
                                   CAR::parameters::resizing_options(options)));
   EXPECT_TRUE(plain.model_resizer().symmetries().empty());
   EXPECT_TRUE(plain.model_resizer().protective_mesh().mirror_vertex[0].empty());
+}
+
+// Mesh_3 meshes a copy of the box scaled by a power of two, and the rest of
+// the pipeline is relative, so a model scaled by 2^k resizes to the result
+// scaled by 2^k, bit for bit: a model 1e-30 across crashed Mesh_3 before.
+TEST(Resizing, AModelScaledByAPowerOfTwoResizesToTheScaledResultExactly) {
+  const CAR::Scene scene = CAR::make_barbell();
+  const auto triangles = CAR::triangulate_polygons(scene.soup).triangles;
+  const CAR::Vec3 scale{1.5, 1, 1.2};
+  CAR::Resizing_options options;
+  options.protective_mesh.target_tets = 3000;
+  auto resized = [&](double factor) {
+    std::vector<CAR::Vec3> points = scene.soup.points;
+    for (CAR::Vec3& p : points)
+      for (double& x : p) x *= factor;
+    const auto importance = CAR::compute_model_importance(points, triangles, scale, {});
+    options.symmetries = CAR::detect_symmetries(points, triangles);
+    return CAR::Model_resizer(points, triangles, importance.importance, options).resize(scale);
+  };
+  const CAR::Resizing_result unit = resized(1);
+  EXPECT_FALSE(options.symmetries.empty());
+  for (int exponent : {-100, 90}) {
+    const CAR::Resizing_result r = resized(std::ldexp(1.0, exponent));
+    ASSERT_EQ(r.points.size(), unit.points.size());
+    for (std::size_t i = 0; i < r.points.size(); ++i)
+      for (int a = 0; a < 3; ++a)
+        ASSERT_EQ(r.points[i][a], std::ldexp(unit.points[i][a], exponent)) << "2^" << exponent;
+  }
 }
 
 TEST(Resizing, AutomaticImportanceAloneProtectsTheBarbellSpheres) {

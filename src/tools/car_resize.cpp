@@ -301,7 +301,11 @@ void write_models(const std::vector<std::string>& paths,
       temporaries.push_back((target.parent_path() / (".tmp-part-" + std::to_string(::getpid()) +
                                                       "-" + target.filename().string()))
                                 .string());
-      CAR::write_model(temporaries.back(), soups[k]);
+      try {
+        CAR::write_model(temporaries.back(), soups[k]);
+      } catch (const CAR::Input_error&) {  // named as asked for, not as the temporary
+        throw CAR::Input_error(paths[k] + ": cannot be written");
+      }
     }
   } catch (...) {
     remove_temporaries();
