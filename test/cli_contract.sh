@@ -30,7 +30,7 @@ for key in '"input"' '"vertices"' '"faces"' '"components": 4' '"protective_mesh"
            '"inverted_tets": 0' '"bbox_error"' '"important_anisotropy_mean"' \
            '"important_anisotropy_max"' '"naive_important_anisotropy_mean"' '"symmetries"' \
            '"type": "reflection"' '"residual_result"' '"residual_naive"' '"symmetry"' \
-           '"kept_by": "mirrored mesh"' \
+           '"kept_by": "mirrored mesh"' '"peak_memory_mb": [1-9]' \
            '"protective_mesh_mirrored_about": \["x", "y"\]'; do
   check "report has $key" grep -q "$key" rep/report.json
 done

@@ -11,6 +11,7 @@
 #include <CGAL/Content_aware_resizing_3/symmetry_detection.h>
 #include <tbb/global_control.h>
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -27,6 +28,13 @@ namespace CAR = CGAL::Content_aware_resizing_3;
 using Clock = std::chrono::steady_clock;
 
 namespace {
+
+// the largest resident set of the process so far, in MiB (Linux: ru_maxrss in KiB)
+double peak_memory_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return double(usage.ru_maxrss) / 1024;
+}
 
 double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
@@ -435,6 +443,7 @@ int run(const CAR::cli::Options& o) {
     CAR::cli::write_fields_ply(files[0], soup, fields);
     CAR::cli::write_png_file(files[1], fields_picture(soup.points, faces.triangles, fields));
     report.set("timings_s", timings.set("total", seconds_since(start)));
+    report.set("peak_memory_mb", peak_memory_mb());
     CAR::cli::write_text_file(files[2], report.dump() + "\n");
   };
   if (o.analyze) {
