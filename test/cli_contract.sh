@@ -140,9 +140,10 @@ head -c 2000 /dev/urandom > junk.off
 printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n' > badindex.off
 printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n2 0 0\n3 0 1 2\n' > degenerate.off
 printf '5\n99999\n' > ids_out_of_range.txt
-bad() {  # bad NAME ARGS...
+bad() {  # bad NAME INPUT ARGS...
   local name=$1; shift
   rm -f out.off
+  local before; before=$(md5sum "$1" 2>/dev/null)
   "$CAR_RESIZE" "$@" --quiet >/dev/null 2>err.txt
   local rc=$?
   check "$name: exit 2 (got $rc)" test $rc -eq 2
@@ -150,6 +151,7 @@ bad() {  # bad NAME ARGS...
   check "$name: says error" grep -q "error" err.txt
   check "$name: no output" test ! -e out.off
   check "$name: no stray temporary" test -z "$(ls -A | grep '^\.tmp-' || true)"
+  check "$name: input unchanged" test "$(md5sum "$1" 2>/dev/null)" = "$before"
 }
 bad "missing file"      missing.off -o out.off --scale 1 1 1
 bad "empty mesh"        empty.off -o out.off --scale 1 1 1
