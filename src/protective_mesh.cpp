@@ -296,6 +296,16 @@ Protective_mesh make_protective_mesh(const Axis_box& box, double model_diagonal,
     mesh.tets.push_back({index_of(c->vertex(0)), index_of(c->vertex(1)), index_of(c->vertex(2)),
                          index_of(c->vertex(3))});
   snap_to_box_faces(mesh, part);
+  // A sliver lying on a box face, all four vertices on it, is flat once
+  // snapped: its det J is 0/0 and turned a whole solve into NaN (random
+  // scene 57, bench/RESULTS.md). It has no volume, and the tetrahedra on
+  // its other two faces then bound the box there.
+  mesh.tets.erase(std::remove_if(mesh.tets.begin(), mesh.tets.end(),
+                                 [&](const auto& t) {
+                                   return (mesh.box_faces[t[0]] & mesh.box_faces[t[1]] &
+                                           mesh.box_faces[t[2]] & mesh.box_faces[t[3]]) != 0;
+                                 }),
+                  mesh.tets.end());
   for (auto& t : mesh.tets)
     if (signed_volume(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]],
                       mesh.points[t[3]]) < 0)

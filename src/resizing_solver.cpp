@@ -264,12 +264,14 @@ struct Resizing_solver::Impl {
   };
   std::array<Axis_system, 3> axis;
 
-  /// `result`'s smallest det J and its count of inverted tetrahedra
+  /// `result`'s smallest det J and its count of inverted tetrahedra; a det
+  /// that is not a number counts as inverted (a NaN solve was returned as
+  /// fold-free with `d <= 0`)
   void measure_folds(Solve_result& result) const {
     const std::vector<double> dets = deformation_determinants(mesh, result.positions);
     result.min_det_J = dets.empty() ? 0 : *std::min_element(dets.begin(), dets.end());
     result.inverted_tets =
-        std::size_t(std::count_if(dets.begin(), dets.end(), [](double d) { return d <= 0; }));
+        std::size_t(std::count_if(dets.begin(), dets.end(), [](double d) { return !(d > 0); }));
   }
 
   double symmetry_row_weight(const Symmetry_data& d) const {

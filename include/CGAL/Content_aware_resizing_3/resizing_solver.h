@@ -152,7 +152,7 @@ struct Solve_result {
   std::vector<Vec3> positions;  ///< new position of every protective-mesh vertex
   Vec3 box_scale{{1, 1, 1}};    ///< the scale of the box it solved for
   double min_det_J = 0;         ///< smallest det of a tetrahedron's deformation gradient
-  std::size_t inverted_tets = 0;  ///< tetrahedra with det J <= 0
+  std::size_t inverted_tets = 0;  ///< tetrahedra with det J <= 0 (or not a number)
   double solve_seconds = 0;
   /// conjugate-gradient iterations of the solve's linear systems, all
   /// coordinates and global steps (0 for the direct solvers)
