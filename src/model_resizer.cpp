@@ -5,6 +5,7 @@
 #include <CGAL/Content_aware_resizing_3/importance_transfer.h>
 #include <CGAL/Content_aware_resizing_3/mean_value_interpolation.h>
 #include <CGAL/Content_aware_resizing_3/model_resizer.h>
+#include <CGAL/Content_aware_resizing_3/quality.h>
 #include <CGAL/Content_aware_resizing_3/symmetry_detection.h>
 
 #include <Eigen/Dense>
@@ -480,6 +481,23 @@ struct Model_resizer::Impl {
       if (model_box.extent(a) == 0)
         for (std::size_t i = 0; i < moved.size(); ++i) moved[i][a] = points[i][a];
   }
+  // The model's faces flipped against the naive scaling by `scale`, those
+  // with a vertex in a region target left out (a region may be turned on
+  // request). No tetrahedron need be inverted for it: a small unimportant
+  // part inside one sheared tetrahedron turned 146 faces (random scene 21,
+  // bench/RESULTS.md).
+  std::size_t flipped_faces(const std::vector<Vec3>& positions, const Vec3& scale) const {
+    std::vector<bool> targeted(points.size(), false);
+    for (const Region_target& target : region_targets)
+      for (std::size_t v : target.points) targeted[v] = true;
+    std::vector<std::array<std::size_t, 3>> guarded;
+    for (const auto& t : triangles)
+      if (!targeted[t[0]] && !targeted[t[1]] && !targeted[t[2]]) guarded.push_back(t);
+    return Content_aware_resizing_3::flipped_faces(naive_scaling(points, scale), positions, guarded);
+  }
+  static bool folded(const Resizing_result& r) {
+    return r.mesh.inverted_tets > 0 || r.flipped_faces > 0;
+  }
   /// `last_valid`: the last fold-free solve, if a later one folded
   Resizing_result solve_to_extent(const Resizing_solver& solver, const Vec3& scale,
                                   std::optional<Resizing_result>& last_valid) const;
@@ -884,6 +902,7 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
     r.points = embedding.interpolate(mesh, r.mesh.positions);
     keep_flat_axes(r.points);
     r.interpolate_seconds = seconds_since(t0);
+    r.flipped_faces = flipped_faces(r.points, scale);
     ++r.solves;
     r.box_scale = box_scale;
     const Axis_box got = extent_box(r.points);
@@ -919,7 +938,7 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
       schedule.energy == Energy::similarity && (schedule.iterations > 1 || schedule.steps > 1);
   if (is_iterated) {
     for (int it = 0; it < options.extent_iterations; ++it) {
-      if (solve_at(box_scale, Kind::first_step, previous, next) || r.mesh.inverted_tets > 0) break;
+      if (solve_at(box_scale, Kind::first_step, previous, next) || folded(r)) break;
       previous = Sample{box_scale, extent};
       box_scale = next;
     }
@@ -929,8 +948,8 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
     const bool converged =
         solve_at(box_scale, it > 0 && is_iterated ? Kind::rescale : Kind::full, previous, next);
     if (it == 0 && is_iterated) iterated = r.mesh;
-    if (r.mesh.inverted_tets > 0 && it > 0) break;  // `last_valid` is the last fold-free one
-    if (converged || r.mesh.inverted_tets > 0 || it + 1 == options.extent_iterations) break;
+    if (folded(r) && it > 0) break;  // `last_valid` is the last fold-free one
+    if (converged || folded(r) || it + 1 == options.extent_iterations) break;
     previous = Sample{box_scale, extent};
     box_scale = next;
     last_valid = std::move(r);  // its vectors are replaced by the next solve
@@ -946,10 +965,11 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
   Resizing_result result = m.solve_to_extent(*m.solver, scale, fallback);
   result.contrast = m.options.contrast;
   if (fallback) fallback->contrast = m.options.contrast;
-  for (int attempt = 1; result.mesh.inverted_tets > 0 && attempt <= m.options.retries; ++attempt) {
+  for (int attempt = 1; Impl::folded(result) && attempt <= m.options.retries; ++attempt) {
     const double contrast = m.retry_contrast(attempt);
     m.log("retry " + std::to_string(attempt) + ": " + std::to_string(result.mesh.inverted_tets) +
-          " inverted tetrahedra; more smoothing and steps, contrast " + std::to_string(contrast));
+          " inverted tetrahedra, " + std::to_string(result.flipped_faces) +
+          " flipped faces; more smoothing and steps, contrast " + std::to_string(contrast));
     const int solves = result.solves;
     const double seconds = result.mesh.solve_seconds;
     const std::size_t linear_iterations = result.mesh.linear_iterations;
@@ -967,7 +987,7 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
       fallback->contrast = contrast;
     }
   }
-  if (result.mesh.inverted_tets > 0 && fallback) {
+  if (Impl::folded(result) && fallback) {
     // fold-free, its extent as close as it got (bench/RESULTS.md: a region
     // grown on request pushes the rest of the model out)
     m.log("the extent correction folds: the last fold-free solve is the result");
@@ -976,9 +996,11 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
     fallback->mesh.linear_iterations = result.mesh.linear_iterations;
     return *fallback;
   }
-  if (result.mesh.inverted_tets > 0)
+  if (Impl::folded(result))
     throw Resizing_failure("no fold-free result: " + std::to_string(result.mesh.inverted_tets) +
-                           " tetrahedra still inverted after " + std::to_string(m.options.retries) +
+                           " tetrahedra still inverted and " +
+                           std::to_string(result.flipped_faces) + " faces flipped after " +
+                           std::to_string(m.options.retries) +
                            " retries (try a smaller stretch, lower --contrast or more --margin)");
   return result;
 }

@@ -86,6 +86,10 @@ struct Resizing_result {
   std::vector<Vec3> points;   ///< new position of every model point
   Solve_result mesh;          ///< the deformed protective mesh
   Vec3 box_scale{{1, 1, 1}};  ///< scale of the protective box that gave the model its extent
+  /// the model's faces turned against the naive scaling (`flipped_faces()`
+  /// of quality.h), those of region targets left out: the fold-over guard
+  /// retries them as it does inverted tetrahedra
+  std::size_t flipped_faces = 0;
   int solves = 0;             ///< solves made (extent correction and retries)
   int retries_used = 0;
   double contrast = 0;  ///< the contrast of the attempt that gave the result
@@ -166,7 +170,7 @@ class Model_resizer {
   Model_resizer& operator=(Model_resizer&&) noexcept;
 
   /// the model scaled by `scale` per axis, content-aware; throws
-  /// `Resizing_failure` if every attempt folds a tetrahedron
+  /// `Resizing_failure` if every attempt folds a tetrahedron or flips a face
   Resizing_result resize(const Vec3& scale) const;
 
   /// replaces the region targets (empty: none); throws `Input_error` for an
