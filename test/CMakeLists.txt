@@ -31,3 +31,9 @@ add_test(NAME cli_contract
     CGAL_DATA_ARCHIVE=${CAR3_CGAL_DATA_ARCHIVE}
     bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract.sh ${CMAKE_CURRENT_BINARY_DIR}/cli)
 set_tests_properties(cli_contract PROPERTIES TIMEOUT 900)
+
+# No fold-over on random scenes: the first 20 seeds (200 in the long run,
+# bench/CMakeLists.txt).
+add_test(NAME random_folds
+  COMMAND bench_random_folds 20 1 ${CMAKE_CURRENT_BINARY_DIR}/random_folds)
+set_tests_properties(random_folds PROPERTIES TIMEOUT 600)
