@@ -13,6 +13,20 @@ find_package(TBB REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PNG REQUIRED)
 
+# Fuzzing (scripts/fuzz.sh): everything instrumented for libFuzzer with
+# AddressSanitizer and UndefinedBehaviorSanitizer, which needs clang.
+option(CAR3_BUILD_FUZZERS "Build the libFuzzer harnesses of test/fuzz (clang only)" OFF)
+if(CAR3_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "CAR3_BUILD_FUZZERS needs clang (libFuzzer), not ${CMAKE_CXX_COMPILER_ID}: "
+                        "configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # undefined behaviour aborts, so that the fuzzer reports it as a crash
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # CHOLMOD (SuiteSparse) is optional: Eigen's SimplicialLDLT is the fallback.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
 find_library(CHOLMOD_LIBRARY cholmod)
@@ -75,3 +89,6 @@ if(CAR3_BUILD_TESTS)
   add_subdirectory(examples/Content_aware_resizing_3)
 endif()
 add_subdirectory(bench)
+if(CAR3_BUILD_FUZZERS)
+  add_subdirectory(test/fuzz)
+endif()

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Installs every Debian package the project builds, tests and benchmarks with.
-# Idempotent: packages already present are left alone; safe to run repeatedly.
+# Installs every Debian package the project builds, tests and benchmarks with,
+# and the packages given as arguments (scripts/fuzz.sh: clang). Idempotent:
+# packages already present are left alone; safe to run repeatedly.
 set -euo pipefail
 
 packages=(
@@ -19,7 +20,7 @@ packages=(
 data_packages=(libcgal-demo)
 
 missing=()
-for p in "${packages[@]}" "${data_packages[@]}"; do
+for p in "${packages[@]}" "${data_packages[@]}" "$@"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
 
