@@ -56,6 +56,20 @@ void validate(const std::string& path, const Polygon_soup& soup) {
   if (!some_area) throw Input_error(path + ": every face is degenerate (zero area)");
 }
 
+// CGAL 5.5's PLY reader appends a header's `property` lines to the last
+// `element` read, taking the back() of an empty list when there is none
+// (undefined behaviour on a malformed file): such headers are refused first.
+bool ply_property_before_element(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line, keyword;
+  while (std::getline(in, line)) {
+    std::istringstream(line) >> keyword;
+    if (keyword == "element" || keyword == "end_header") return false;
+    if (keyword == "property") return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 bool is_supported_model_path(const std::string& path) {
@@ -73,6 +87,8 @@ Polygon_soup read_model(const std::string& path) {
     std::ifstream probe(path, std::ios::binary);
     if (!probe) throw Input_error(path + ": cannot be opened for reading");
   }
+  if (lower_extension(path) == ".ply" && ply_property_before_element(path))
+    throw Input_error(path + ": unreadable mesh (a PLY property outside any element)");
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> polygons;
   bool ok = false;

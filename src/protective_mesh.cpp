@@ -62,7 +62,9 @@ class Nearest_distance {
  public:
   explicit Nearest_distance(const std::vector<Point>& points)
       : m_tree(points.begin(), points.end()) {
-    m_tree.build();
+    // CGAL's Kd_tree::build() requires points (it reads the first one): a
+    // model with no important vertex has none to refine towards
+    if (!points.empty()) m_tree.build();
   }
   bool empty() const { return m_tree.size() == 0; }
   double operator()(const Point& p) const {
