@@ -69,6 +69,9 @@ constexpr double inside_tolerance = 1e-12;
 Embedding embed_points(const Protective_mesh& mesh,
                        const std::vector<std::array<std::int64_t, 4>>& neighbors,
                        const std::vector<Vec3>& points) {
+  // none to embed (a model with no open part, for the paper's transfer);
+  // CGAL's make_property_map(vector) below takes the address of its first
+  if (points.empty()) return {};
   using K = Exact_predicates_inexact_constructions_kernel;
   std::vector<K::Point_3> cgal_points;
   cgal_points.reserve(points.size());

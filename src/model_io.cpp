@@ -3,6 +3,7 @@
 #include <CGAL/Content_aware_resizing_3/model_io.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/OFF/File_scanner_OFF.h>
 #include <CGAL/IO/polygon_soup_io.h>
 
 #include <algorithm>
@@ -70,6 +71,43 @@ bool ply_property_before_element(const std::string& path) {
   return false;
 }
 
+// CGAL 5.5's OFF reader trusts the counts in the file: it allocates the
+// header's vertex and face counts, and each ASCII face's vertex count, before
+// reading what they count, and converts that face count (read as a double)
+// to size_t unchecked (undefined behaviour for a negative or huge value; a
+// 30-byte file could ask for terabytes). As every vertex, face and index
+// takes a byte at least, counts beyond the file size are refused first. The
+// ASCII faces are found as CGAL's read_OFF() finds them: after the vertices,
+// one a line, the count first (File_scanner_OFF::scan_facet()).
+bool off_counts_exceed_file(const std::string& path) {
+  std::error_code ec;
+  const double bytes = double(std::filesystem::file_size(path, ec));
+  std::ifstream in(path, std::ios::binary);
+  CGAL::File_scanner_OFF scanner(in);
+  if (!in) return false;  // CGAL refuses the header itself
+  if (double(scanner.size_of_vertices()) + double(scanner.size_of_facets()) > bytes) return true;
+  if (scanner.binary()) return false;  // counts read as int32: no conversion to check
+  for (std::size_t i = 0; i < scanner.size_of_vertices() && in.good(); ++i) {
+    double x, y, z, w;
+    scanner.scan_vertex(x, y, z, w);
+    if (scanner.has_normals()) scanner.scan_normal(x, y, z);
+    if (scanner.has_vcolors()) {
+      unsigned char r, g, b;
+      scanner.scan_color(r, g, b);
+    }
+    if (scanner.has_textures()) scanner.scan_texture(x, y);
+  }
+  std::string line;
+  for (std::size_t i = 0; i < scanner.size_of_facets() && CGAL::skip_comment_OFF(in) &&
+                          std::getline(in, line);
+       ++i) {
+    std::istringstream numbers(line.substr(0, line.find('#')));
+    double count = 0;
+    if (numbers >> CGAL::IO::iformat(count) && !(count >= 0 && count <= bytes)) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 bool is_supported_model_path(const std::string& path) {
@@ -89,6 +127,8 @@ Polygon_soup read_model(const std::string& path) {
   }
   if (lower_extension(path) == ".ply" && ply_property_before_element(path))
     throw Input_error(path + ": unreadable mesh (a PLY property outside any element)");
+  if (lower_extension(path) == ".off" && off_counts_exceed_file(path))
+    throw Input_error(path + ": unreadable mesh (a count larger than the file)");
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> polygons;
   bool ok = false;

@@ -4,6 +4,7 @@
 // Inputs the fuzzers of test/fuzz found (scripts/fuzz.sh), one test each:
 // what they did wrong shows under the sanitizers of the fuzz build; here
 // each checks the documented outcome.
+#include <CGAL/Content_aware_resizing_3/embedding.h>
 #include <CGAL/Content_aware_resizing_3/model_io.h>
 #include <CGAL/Content_aware_resizing_3/protective_mesh.h>
 #include <gtest/gtest.h>
@@ -13,25 +14,64 @@
 
 namespace CAR = CGAL::Content_aware_resizing_3;
 
+namespace {
+
+// `text` in a file of the test folder, under `name`
+std::string model_file(const std::string& name, const std::string& text) {
+  std::filesystem::create_directories(CAR3_TEST_TMP_DIR);
+  const std::string path = std::string(CAR3_TEST_TMP_DIR) + "/" + name;
+  std::ofstream(path) << text;
+  return path;
+}
+
+// a coarse protective mesh of a model without an important vertex
+CAR::Protective_mesh unimportant_mesh() {
+  const CAR::Axis_box box{{{-1, -1, -1}}, {{1, 1, 1}}};
+  const std::vector<CAR::Vec3> samples{{{0, 0, 0}}, {{0.5, 0, 0}}, {{0, 0.5, 0}}};
+  CAR::Protective_mesh_options options;
+  options.target_tets = 300;
+  return CAR::make_protective_mesh(box, box.diagonal(), samples, {0, 0, 0}, options);
+}
+
+}  // namespace
+
 // fuzz_model_reader: a `property` line before any `element` made CGAL's
 // PLY reader take the back() of its empty element list
 TEST(FuzzRegressions, PlyPropertyBeforeAnyElementIsAnInputError) {
-  std::filesystem::create_directories(CAR3_TEST_TMP_DIR);
-  const std::string path = std::string(CAR3_TEST_TMP_DIR) + "/property_first.ply";
-  std::ofstream(path) << "ply\nformat ascii 1.0\nproperty float x\nelement vertex 3\n"
-                         "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
-                         "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  const std::string path = model_file(
+      "property_first.ply",
+      "ply\nformat ascii 1.0\nproperty float x\nelement vertex 3\nelement face 1\n"
+      "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   EXPECT_THROW(CAR::read_model(path), CAR::Input_error);
+}
+
+// fuzz_model_reader: CGAL's OFF reader converted a face's vertex count of
+// 5.6e72 to size_t (undefined) and allocated what the header counts
+TEST(FuzzRegressions, OffCountsBeyondTheFileAreInputErrors) {
+  const std::string face = model_file(
+      "huge_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n" + std::string(70, '5') + " 0 1 2\n");
+  EXPECT_THROW(CAR::read_model(face), CAR::Input_error);
+  const std::string negative =
+      model_file("negative_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n-3 0 1 2\n");
+  EXPECT_THROW(CAR::read_model(negative), CAR::Input_error);
+  const std::string header =
+      model_file("huge_header.off", "OFF\n2000000000 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_THROW(CAR::read_model(header), CAR::Input_error);
+  // the same with true counts, and a comment, reads
+  const std::string good = model_file(
+      "good.off", "OFF\n# a triangle\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 # face\n");
+  EXPECT_EQ(CAR::read_model(good).polygons.size(), 1u);
 }
 
 // fuzz_pipeline: a model without an important vertex built CGAL's k-d tree
 // of the important points with none (Kd_tree::build() reads the first)
 TEST(FuzzRegressions, ProtectiveMeshWithoutImportantVertices) {
-  const CAR::Axis_box box{{{-1, -1, -1}}, {{1, 1, 1}}};
-  const std::vector<CAR::Vec3> samples{{{0, 0, 0}}, {{0.5, 0, 0}}, {{0, 0.5, 0}}};
-  CAR::Protective_mesh_options options;
-  options.target_tets = 300;
-  const CAR::Protective_mesh mesh =
-      CAR::make_protective_mesh(box, box.diagonal(), samples, {0, 0, 0}, options);
-  EXPECT_GT(mesh.tets.size(), 0u);
+  EXPECT_GT(unimportant_mesh().tets.size(), 0u);
+}
+
+// fuzz_pipeline: the paper's transfer on a model with no open part embedded
+// no samples, through CGAL's make_property_map of an empty vector (&v[0])
+TEST(FuzzRegressions, EmbeddingNoPoints) {
+  const CAR::Protective_mesh mesh = unimportant_mesh();
+  EXPECT_EQ(CAR::embed_points(mesh, CAR::tet_neighbors(mesh.tets), {}).size(), 0u);
 }
