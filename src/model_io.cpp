@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -57,18 +58,39 @@ void validate(const std::string& path, const Polygon_soup& soup) {
   if (!some_area) throw Input_error(path + ": every face is degenerate (zero area)");
 }
 
-// CGAL 5.5's PLY reader appends a header's `property` lines to the last
-// `element` read, taking the back() of an empty list when there is none
-// (undefined behaviour on a malformed file): such headers are refused first.
-bool ply_property_before_element(const std::string& path) {
+// CGAL 5.5's PLY reader fails on three malformed headers, refused first: a
+// `property` line before any `element` (added to the back() of the empty
+// element list), a vertex coordinate x, y or z that is not a float or a
+// double (read as one through a null pointer), and an element counting more
+// items than the file has bytes (an element without properties is counted
+// through, for ever). Empty if none.
+std::string ply_header_problem(const std::string& path) {
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
   std::ifstream in(path, std::ios::binary);
-  std::string line, keyword;
+  std::string line, keyword, element;
+  bool in_element = false;
   while (std::getline(in, line)) {
-    std::istringstream(line) >> keyword;
-    if (keyword == "element" || keyword == "end_header") return false;
-    if (keyword == "property") return true;
+    std::istringstream words(line);
+    if (!(words >> keyword) || keyword == "end_header") break;
+    if (keyword == "element") {
+      std::size_t items = 0;  // read as CGAL reads it
+      if (words >> element >> items && items > bytes)
+        return "element " + element + " of " + std::to_string(items) + " items";
+      in_element = true;
+    } else if (keyword == "property") {
+      if (!in_element) return "a property outside any element";
+      std::string type, name, index_type;
+      words >> type >> name;
+      if (type == "list") words >> index_type >> name;  // list COUNT_TYPE INDEX_TYPE NAME
+      const bool real =
+          type == "float" || type == "float32" || type == "double" || type == "float64";
+      if ((element == "vertex" || element == "vertices") &&
+          (name == "x" || name == "y" || name == "z") && !real)
+        return "vertex coordinate " + name + " of type " + type;
+    }
   }
-  return false;
+  return "";
 }
 
 // CGAL 5.5's OFF reader trusts the counts in the file: it allocates the
@@ -125,8 +147,10 @@ Polygon_soup read_model(const std::string& path) {
     std::ifstream probe(path, std::ios::binary);
     if (!probe) throw Input_error(path + ": cannot be opened for reading");
   }
-  if (lower_extension(path) == ".ply" && ply_property_before_element(path))
-    throw Input_error(path + ": unreadable mesh (a PLY property outside any element)");
+  if (lower_extension(path) == ".ply") {
+    const std::string problem = ply_header_problem(path);
+    if (!problem.empty()) throw Input_error(path + ": unreadable mesh (PLY header: " + problem + ")");
+  }
   if (lower_extension(path) == ".off" && off_counts_exceed_file(path))
     throw Input_error(path + ": unreadable mesh (a count larger than the file)");
   std::vector<Point> points;

@@ -45,6 +45,28 @@ TEST(FuzzRegressions, PlyPropertyBeforeAnyElementIsAnInputError) {
   EXPECT_THROW(CAR::read_model(path), CAR::Input_error);
 }
 
+// fuzz_model_reader: a vertex coordinate of another type than float or
+// double (here a list) was read as a float through a null pointer
+TEST(FuzzRegressions, PlyVertexCoordinateOfAnotherTypeIsAnInputError) {
+  const std::string path = model_file(
+      "list_coordinate.ply",
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty list uchar int y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 1 0 0\n1 1 0 0\n0 1 1 0\n3 0 1 2\n");
+  EXPECT_THROW(CAR::read_model(path), CAR::Input_error);
+}
+
+// fuzz_model_reader: an element without properties of 10^15 items kept
+// CGAL's PLY reader counting through them
+TEST(FuzzRegressions, PlyElementCountBeyondTheFileIsAnInputError) {
+  const std::string path = model_file(
+      "huge_element.ply",
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement padding 1000000000000000\nelement face 1\n"
+      "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_THROW(CAR::read_model(path), CAR::Input_error);
+}
+
 // fuzz_model_reader: CGAL's OFF reader converted a face's vertex count of
 // 5.6e72 to size_t (undefined) and allocated what the header counts
 TEST(FuzzRegressions, OffCountsBeyondTheFileAreInputErrors) {
