@@ -95,8 +95,8 @@ std::string ply_header_problem(const std::string& path) {
 
 // CGAL 5.5's OFF reader trusts the counts in the file: it allocates the
 // header's vertex and face counts, and each ASCII face's vertex count, before
-// reading what they count, and converts that face count (read as a double)
-// to size_t unchecked (undefined behaviour for a negative or huge value; a
+// reading what they count, and converts that face count and the face's
+// indices (read as doubles) to size_t unchecked (undefined behaviour for a negative or huge value; a
 // 30-byte file could ask for terabytes). As every vertex, face and index
 // takes a byte at least, counts beyond the file size are refused first. The
 // ASCII faces are found as CGAL's read_OFF() finds them: after the vertices,
@@ -124,8 +124,11 @@ bool off_counts_exceed_file(const std::string& path) {
                           std::getline(in, line);
        ++i) {
     std::istringstream numbers(line.substr(0, line.find('#')));
-    double count = 0;
-    if (numbers >> CGAL::IO::iformat(count) && !(count >= 0 && count <= bytes)) return true;
+    double count = 0, index = 0;
+    if (!(numbers >> CGAL::IO::iformat(count))) continue;
+    if (!(count >= 0 && count <= bytes)) return true;
+    for (std::size_t j = 0; j < std::size_t(count) && numbers >> CGAL::IO::iformat(index); ++j)
+      if (!(index >= 0 && index <= bytes)) return true;
   }
   return false;
 }

@@ -76,6 +76,9 @@ TEST(FuzzRegressions, OffCountsBeyondTheFileAreInputErrors) {
   const std::string negative =
       model_file("negative_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n-3 0 1 2\n");
   EXPECT_THROW(CAR::read_model(negative), CAR::Input_error);
+  const std::string index =
+      model_file("negative_index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 -3\n");
+  EXPECT_THROW(CAR::read_model(index), CAR::Input_error);
   const std::string header =
       model_file("huge_header.off", "OFF\n2000000000 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   EXPECT_THROW(CAR::read_model(header), CAR::Input_error);
