@@ -70,7 +70,8 @@ std::string ply_header_problem(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string line, keyword, element;
   bool in_element = false;
-  while (std::getline(in, line)) {
+  for (int number = 1; std::getline(in, line); ++number) {
+    if (number <= 2) continue;  // as for CGAL, the signature and format lines whatever they hold
     std::istringstream words(line);
     if (!(words >> keyword) || keyword == "end_header") break;
     if (keyword == "element") {

@@ -43,6 +43,11 @@ TEST(FuzzRegressions, PlyPropertyBeforeAnyElementIsAnInputError) {
       "ply\nformat ascii 1.0\nproperty float x\nelement vertex 3\nelement face 1\n"
       "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   EXPECT_THROW(CAR::read_model(path), CAR::Input_error);
+  // the second line is the format line for CGAL, whatever it holds
+  const std::string second = model_file(
+      "element_as_format.ply",
+      "ply\nelement binary_little_endian 1.0\nproperty float x\nelement vertex 3\nend_header\n");
+  EXPECT_THROW(CAR::read_model(second), CAR::Input_error);
 }
 
 // fuzz_model_reader: a vertex coordinate of another type than float or
