@@ -22,6 +22,8 @@ CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo 
 # -j2 at most: the Mesh_3 unit alone takes about 4 GB to compile
 cmake --build build-fuzz -j2 --target fuzzers
 
+# stack traces for UndefinedBehaviorSanitizer reports too
+export UBSAN_OPTIONS=print_stacktrace=1
 status=0
 for name in "${fuzzers[@]}"; do
   work=build-fuzz/fuzz/$name
@@ -38,7 +40,7 @@ for name in "${fuzzers[@]}"; do
   grep -E '^#[0-9]+ +DONE' "$work/log" || tail -n 5 "$work/log"
   # minimise into a fresh folder, then replace the committed corpus by it
   rm -rf "$work/merged" && mkdir "$work/merged"
-  "build-fuzz/test/fuzz/$name" -merge=1 "$work/merged" "$corpus" "$work/corpus" \
+  "build-fuzz/test/fuzz/$name" -merge=1 -timeout="$timeout" "$work/merged" "$corpus" "$work/corpus" \
     >"$work/merge.log" 2>&1
   rm -rf "$corpus" && mv "$work/merged" "$corpus"
   echo "fuzz.sh: $name corpus: $(ls "$corpus" | wc -l) files"
