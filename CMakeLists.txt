@@ -7,6 +7,17 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# AddressSanitizer + UndefinedBehaviorSanitizer for every target (library,
+# tools, tests, examples, benches); any UB report aborts. scripts/sanitize.sh
+# builds and runs the suite this way in build-sanitize/.
+option(CAR3_SANITIZE "Build everything with -fsanitize=address,undefined" OFF)
+if(CAR3_SANITIZE)
+  set(CAR3_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
+      -fno-sanitize-recover=undefined)
+  add_compile_options(${CAR3_SANITIZE_FLAGS})
+  add_link_options(${CAR3_SANITIZE_FLAGS})
+endif()
+
 find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
