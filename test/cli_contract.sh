@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The command-line contract of car_resize, through the real executable:
 # a successful run with its report, and every bad input exiting 2 with a
-# one-line message, no output written and the input unchanged.
+# one-line message, no output written and the input unchanged. Every run
+# has its exit code checked, so a crash or a sanitizer abort (134) fails.
 set -u
 work=${1:?usage: cli_contract.sh WORKDIR}
 rm -rf "$work" && mkdir -p "$work" && cd "$work" || exit 1
@@ -57,7 +58,8 @@ check "user rigid pair reported" grep -q '"type": "rigid"' symrep/report.json
 check "automatic importance runs" test $? -eq 0
 check "automatic is the default without regions" grep -q '"source": "auto"' autorep/report.json
 "$CAR_RESIZE" barbell.off --analyze --report ana --quiet 2>err.txt
-check "analyze exit code: $(cat err.txt)" test $? -eq 0
+rc=$?
+check "analyze exit code ($rc): $(cat err.txt)" test $rc -eq 0
 for key in '"saliency"' '"vulnerability"' '"fraction_above_half"' '"timings_s"'; do
   check "analysis report has $key" grep -q "$key" ana/report.json
 done
@@ -66,6 +68,7 @@ check "analysis writes no resizing" test -z "$(grep -l '"quality"' ana/report.js
 check "importance.ply has every vertex" grep -q "element vertex 3456" ana/importance.ply
 check "importance.ply has colours" grep -q "property uchar red" ana/importance.ply
 "$CAR_RESIZE" --help >help.txt
+check "help: exit 0" test $? -eq 0
 check "help" grep -q "usage: car_resize" help.txt
 
 # --- user control: a turned wheel, repeated resizing, a scene in several files
@@ -73,7 +76,8 @@ check "help" grep -q "usage: car_resize" help.txt
 wheel=box:-0.9,0.452,0,-0.4,0.7,0.5  # the rear left wheel, not the body beside it
 "$CAR_RESIZE" car.off -o car_turned.off --scale 1.4 1 1 --important ids:wheels.txt \
   --rotate "$wheel" 0,1,0,20 --tets 15000 --report turnrep --quiet 2>err.txt
-check "rotate runs: $(cat err.txt)" test $? -eq 0
+rc=$?
+check "rotate runs ($rc): $(cat err.txt)" test $rc -eq 0
 check "rotation reported" grep -q '"option": "--rotate"' turnrep/report.json
 check "rotation-aware iterations reported" grep -q '"rotations": true' turnrep/report.json
 number() {  # number KEY FILE: the first value of "KEY" in a report
@@ -86,7 +90,8 @@ check "turned in place, within 1% ($(number centroid_error turnrep/report.json))
   below "$(number centroid_error turnrep/report.json)" 0.01
 "$CAR_RESIZE" barbell.off -o steps.off --scale 1 0.8 1 --pin sphere:1,0,0.45,0.36 \
   --then 1 1 1.3 "${spheres[@]}" --tets 8000 --report steprep --quiet 2>err.txt
-check "two steps run: $(cat err.txt)" test $? -eq 0
+rc=$?
+check "two steps run ($rc): $(cat err.txt)" test $rc -eq 0
 check "two steps reported" test "$(grep -c '"solves"' steprep/report.json)" -eq 2
 extent=$(grep -o '"bbox_error": \[[^]]*\]' steprep/report.json | tr -d '[],' | cut -d' ' -f2-)
 for e in $extent; do check "the two steps' combined extent within 1% ($e)" below "$e" 0.01; done
@@ -98,9 +103,11 @@ parts=(tvparts/table_top.off tvparts/leg_front_left.off tvparts/leg_front_right.
 cp tv.off tv_copy.off
 mkdir -p tvout
 "$CAR_RESIZE" "${parts[@]}" -o tvout --scale 1.5 1 1 --tets 8000 --also tv_copy.off --quiet 2>err.txt
-check "scene in several files runs: $(cat err.txt)" test $? -eq 0
+rc=$?
+check "scene in several files runs ($rc): $(cat err.txt)" test $rc -eq 0
 for p in "${parts[@]}" tv_copy.off; do check "$(basename "$p") written" test -s "tvout/$(basename "$p")"; done
 "$CAR_RESIZE" tv.off -o tv_whole.off --scale 1.5 1 1 --tets 8000 --quiet
+check "the whole file runs" test $? -eq 0
 vertices() { awk 'NR == 2 { n = $1; next } NR > 2 && NF > 0 && k < n { print; ++k }' "$1"; }
 max_difference() {  # the largest coordinate difference of two vertex lists
   paste -d' ' "$1" "$2" | awk '{ for (i = 1; i <= 3; ++i) { d = $i - $(i + 3); if (d < 0) d = -d;
@@ -126,11 +133,16 @@ check "a separate run of the whole file writes the same file" cmp -s tvout/tv_co
 # --- determinism: the same command gives the same file, also run side by
 # side (under load Mesh_3 used to optimise for as long as it had refined:
 # 7763-7769 tets for this command in 8 parallel runs)
+pids=()
 for k in 1 2 3; do
   "$CAR_RESIZE" tv.off -o "tv_again$k.off" --scale 1.5 1 1 --tets 8000 --quiet &
+  pids+=($!)
 done
-wait
-for k in 1 2 3; do check "run $k side by side: the same file" cmp -s "tv_again$k.off" tv_whole.off; done
+for k in 1 2 3; do
+  wait "${pids[k - 1]}"
+  check "run $k side by side: exit 0" test $? -eq 0
+  check "run $k side by side: the same file" cmp -s "tv_again$k.off" tv_whole.off
+done
 check "inputs unchanged" cmp -s tv.off tv_copy.off
 
 # --- bad input: exit 2, one line on stderr, no output file
@@ -220,7 +232,8 @@ printf 'OFF\n4 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 2 3\n' > flat.off
 printf 'OFF\n6 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 0\n1 0 0\n0 0 1\n3 0 1 2\n3 3 4 5\n' > dup.off
 for m in tiny large flat dup; do
   "$CAR_RESIZE" $m.off -o "${m}_out.off" --scale 1.5 1 1.2 --tets 2000 --quiet 2>err.txt
-  check "$m model resizes: $(cat err.txt)" test $? -eq 0
+  rc=$?
+  check "$m model resizes ($rc): $(cat err.txt)" test $rc -eq 0
 done
 check "tiny model: x extent 1.5e-30" awk 'NR > 3 && NF == 3 { if ($1 < lo) lo = $1; if ($1 > hi) hi = $1 }
   END { d = hi - lo - 1.5e-30; exit !(d < 1e-33 && d > -1e-33) }' tiny_out.off
@@ -228,6 +241,7 @@ check "flat model: stays exactly flat" awk 'NR > 3 && NF == 3 && $3 != 0 { bad =
 # the report's importance.ply is a model; given back as input with the same
 # report folder it must not be overwritten
 "$CAR_RESIZE" barbell.off --analyze --report clobber --quiet
+check "first analysis into clobber runs" test $? -eq 0
 cp clobber/importance.ply importance.orig
 "$CAR_RESIZE" clobber/importance.ply --analyze --report clobber --quiet 2>err.txt
 check "report would overwrite the input: exit 2" test $? -eq 2
@@ -284,6 +298,7 @@ check "fold-over: one line naming it" grep -q "inverted" err.txt
 check "fold-over: one line" test "$(wc -l <err.txt)" -eq 1
 check "fold-over: no output" test ! -e out.off
 "$CAR_RESIZE" nan.off -o out.off --scale 1 1 1 2>err.txt
+check "without --quiet: exit 2" test $? -eq 2
 check "without --quiet the error is the last line" grep -q "error" <(tail -1 err.txt)
 "$CAR_RESIZE" barbell.off -o barbell.off --scale 1.2 1 1 --quiet 2>err.txt
 check "output equal to input refused" test $? -eq 2
