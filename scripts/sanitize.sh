@@ -9,7 +9,7 @@ bash scripts/install-deps.sh
 # -O1 -g: readable stacks at a tolerable speed; NDEBUG as in the Release build,
 # so the checked code is the shipped code.
 cmake -S . -B build-sanitize -DCAR3_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" >/dev/null
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g -DNDEBUG" -DCAR3_TEST_TIMEOUT_SCALE=10 >/dev/null
 # at most 2 jobs: the Mesh_3 unit alone needs several GB under ASan
 cmake --build build-sanitize -j2
 # Any report aborts (exit 134): with the sanitizers' default exit code 1 a

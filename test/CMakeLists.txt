@@ -23,7 +23,12 @@ target_compile_definitions(car_tests PRIVATE
 if(CAR3_HAS_CHOLMOD)
   target_compile_definitions(car_tests PRIVATE CAR3_HAS_CHOLMOD)
 endif()
-gtest_discover_tests(car_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# The tests' CTest timeouts are scaled for slow builds: scripts/sanitize.sh
+# sets 10 (its cli_contract took 34 min on a loaded machine, 6 CPU-minutes).
+set(CAR3_TEST_TIMEOUT_SCALE 1 CACHE STRING "Factor on the tests' CTest timeouts")
+math(EXPR car3_test_timeout "600 * ${CAR3_TEST_TIMEOUT_SCALE}")
+math(EXPR car3_cli_timeout "900 * ${CAR3_TEST_TIMEOUT_SCALE}")
+gtest_discover_tests(car_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${car3_test_timeout})
 
 # The command-line contract, exercised through the real executables.
 add_test(NAME cli_contract
@@ -31,10 +36,10 @@ add_test(NAME cli_contract
     CAR_RESIZE=$<TARGET_FILE:car_resize> CAR_SCENE=$<TARGET_FILE:car_scene>
     CGAL_DATA_ARCHIVE=${CAR3_CGAL_DATA_ARCHIVE}
     bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract.sh ${CMAKE_CURRENT_BINARY_DIR}/cli)
-set_tests_properties(cli_contract PROPERTIES TIMEOUT 900)
+set_tests_properties(cli_contract PROPERTIES TIMEOUT ${car3_cli_timeout})
 
 # No fold-over on random scenes: the first 20 seeds (200 in the long run,
 # bench/CMakeLists.txt).
 add_test(NAME random_folds
   COMMAND bench_random_folds 20 1 ${CMAKE_CURRENT_BINARY_DIR}/random_folds)
-set_tests_properties(random_folds PROPERTIES TIMEOUT 600)
+set_tests_properties(random_folds PROPERTIES TIMEOUT ${car3_test_timeout})
