@@ -481,19 +481,19 @@ struct Model_resizer::Impl {
       if (model_box.extent(a) == 0)
         for (std::size_t i = 0; i < moved.size(); ++i) moved[i][a] = points[i][a];
   }
-  // The model's faces flipped against the naive scaling by `scale`, those
-  // with a vertex in a region target left out (a region may be turned on
-  // request). No tetrahedron need be inverted for it: a small unimportant
-  // part inside one sheared tetrahedron turned 146 faces (random scene 21,
+  // The faces whose flips against the naive scaling count as folds: those
+  // with no vertex in a region target (a region may be turned on request).
+  // No tetrahedron need be inverted for a flip: a small unimportant part
+  // inside one sheared tetrahedron turned 146 faces (random scene 21,
   // bench/RESULTS.md).
-  std::size_t flipped_faces(const std::vector<Vec3>& positions, const Vec3& scale) const {
+  std::vector<std::array<std::size_t, 3>> guarded_faces() const {
     std::vector<bool> targeted(points.size(), false);
     for (const Region_target& target : region_targets)
       for (std::size_t v : target.points) targeted[v] = true;
     std::vector<std::array<std::size_t, 3>> guarded;
     for (const auto& t : triangles)
       if (!targeted[t[0]] && !targeted[t[1]] && !targeted[t[2]]) guarded.push_back(t);
-    return Content_aware_resizing_3::flipped_faces(naive_scaling(points, scale), positions, guarded);
+    return guarded;
   }
   static bool folded(const Resizing_result& r) {
     return r.mesh.inverted_tets > 0 || r.flipped_faces > 0;
@@ -876,6 +876,10 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
     const Resizing_solver& solver, const Vec3& scale,
     std::optional<Resizing_result>& last_valid) const {
   const std::vector<Region_motion> motions = region_motions(scale);
+  // for the fold-over guard, once per target: prepared for every solve, they
+  // took the barbell's re-solves from 1.0-1.2 to 2.0-3.0 ms on 47k tets
+  const std::vector<Vec3> naive = naive_scaling(points, scale);
+  const auto guarded = guarded_faces();
   const Axis_box rest_extent = extent_box(points);
   Resizing_result r;
   double solve_seconds = 0;
@@ -902,7 +906,7 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
     r.points = embedding.interpolate(mesh, r.mesh.positions);
     keep_flat_axes(r.points);
     r.interpolate_seconds = seconds_since(t0);
-    r.flipped_faces = flipped_faces(r.points, scale);
+    r.flipped_faces = flipped_faces(naive, r.points, guarded);
     ++r.solves;
     r.box_scale = box_scale;
     const Axis_box got = extent_box(r.points);
