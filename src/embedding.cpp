@@ -79,7 +79,8 @@ Embedding embed_points(const Protective_mesh& mesh,
   std::vector<std::size_t> order(points.size());
   std::iota(order.begin(), order.end(), std::size_t(0));
   using Map = Pointer_property_map<K::Point_3>::const_type;
-  const Map point_of_index = make_property_map(static_cast<const std::vector<K::Point_3>&>(cgal_points));
+  const Map point_of_index =
+      make_property_map(static_cast<const std::vector<K::Point_3>&>(cgal_points));
   spatial_sort(order.begin(), order.end(), Spatial_sort_traits_adapter_3<K, Map>(point_of_index));
 
   Embedding e;

@@ -97,11 +97,12 @@ std::string ply_header_problem(const std::string& path) {
 // CGAL 5.5's OFF reader trusts the counts in the file: it allocates the
 // header's vertex and face counts, and each ASCII face's vertex count, before
 // reading what they count, and converts that face count and the face's
-// indices (read as doubles) to size_t unchecked (undefined behaviour for a negative or huge value; a
-// 30-byte file could ask for terabytes). As every vertex, face and index
-// takes a byte at least, counts beyond the file size are refused first. The
-// ASCII faces are found as CGAL's read_OFF() finds them: after the vertices,
-// one a line, the count first (File_scanner_OFF::scan_facet()).
+// indices (read as doubles) to size_t unchecked (undefined behaviour for a
+// negative or huge value; a 30-byte file could ask for terabytes). As every
+// vertex, face and index takes a byte at least, counts beyond the file size
+// are refused first. The ASCII faces are found as CGAL's read_OFF() finds
+// them: after the vertices, one a line, the count first
+// (File_scanner_OFF::scan_facet()).
 bool off_counts_exceed_file(const std::string& path) {
   std::error_code ec;
   const double bytes = double(std::filesystem::file_size(path, ec));
@@ -153,7 +154,8 @@ Polygon_soup read_model(const std::string& path) {
   }
   if (lower_extension(path) == ".ply") {
     const std::string problem = ply_header_problem(path);
-    if (!problem.empty()) throw Input_error(path + ": unreadable mesh (PLY header: " + problem + ")");
+    if (!problem.empty())
+      throw Input_error(path + ": unreadable mesh (PLY header: " + problem + ")");
   }
   if (lower_extension(path) == ".off" && off_counts_exceed_file(path))
     throw Input_error(path + ": unreadable mesh (a count larger than the file)");

@@ -228,7 +228,8 @@ bool is_global(const Symmetry_relation& r, const std::vector<Vec3>& points,
 // shape scaled, then turned.
 namespace {
 
-Eigen::Vector3d centroid_of(const std::vector<Vec3>& points, const std::vector<std::size_t>& subset) {
+Eigen::Vector3d centroid_of(const std::vector<Vec3>& points,
+                            const std::vector<std::size_t>& subset) {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (std::size_t v : subset) centroid += internal::vec(points[v]);
   return centroid / double(subset.size());
@@ -586,9 +587,9 @@ void Model_resizer::Impl::transfer() {
   } else {
     const Closed_components closed = closed_components(points, triangles);
     if (options.transfer == Importance_transfer::mean_value) {
-      mesh_importance =
-          transfer_importance_mean_value(mesh, points, triangles, closed, importance,
-                                         options.exterior_importance, sample_embedding, sample_values);
+      mesh_importance = transfer_importance_mean_value(mesh, points, triangles, closed, importance,
+                                                       options.exterior_importance,
+                                                       sample_embedding, sample_values);
     } else {
       std::vector<bool> open(triangles.size());
       for (std::size_t t = 0; t < triangles.size(); ++t) open[t] = !closed.triangle_is_closed[t];
@@ -714,8 +715,9 @@ std::vector<Region_motion> Model_resizer::Impl::region_motions(const Vec3& scale
     const Region_motion& m = motions.back();
     const Eigen::Vector3d rest_centroid = centroid_of(points, target.points);
     for (std::size_t v : target.points) {
-      const Eigen::Vector3d p = internal::vec(m.destination) +
-                                internal::mat(m.linear) * (internal::vec(points[v]) - rest_centroid);
+      const Eigen::Vector3d p =
+          internal::vec(m.destination) +
+          internal::mat(m.linear) * (internal::vec(points[v]) - rest_centroid);
       if (!reachable.contains(internal::to_vec3(p)))
         throw Input_error("region target " + std::to_string(k + 1) +
                           " moves its region out of the protective box (raise --margin)");

@@ -244,7 +244,9 @@ Protective_mesh make_protective_mesh(const Axis_box& box, double model_diagonal,
   int exponent = 0;
   std::frexp(box.diagonal(), &exponent);
   const double to_unit = std::ldexp(1.0, 1 - exponent), from_unit = std::ldexp(1.0, exponent - 1);
-  auto unit_point = [&](const Vec3& p) { return Point(p[0] * to_unit, p[1] * to_unit, p[2] * to_unit); };
+  auto unit_point = [&](const Vec3& p) {
+    return Point(p[0] * to_unit, p[1] * to_unit, p[2] * to_unit);
+  };
   std::vector<Point> model_points, important_points;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     model_points.push_back(unit_point(samples[i]));
