@@ -264,6 +264,27 @@ struct Resizing_solver::Impl {
   };
   std::array<Axis_system, 3> axis;
 
+  /// coordinate c of the free mesh vertices in `x`, 0 for the symmetries'
+  /// affine parts (the free unknowns that are no vertex)
+  Eigen::VectorXd free_values(int c, const std::vector<Vec3>& x) const {
+    const Axis_system& s = axis[c];
+    Eigen::VectorXd values = Eigen::VectorXd::Zero(Eigen::Index(s.free_unknowns.size()));
+    for (std::size_t i = 0; i < s.free_unknowns.size(); ++i)
+      if (s.free_unknowns[i] < x.size()) values(Eigen::Index(i)) = x[s.free_unknowns[i]][c];
+    return values;
+  }
+  /// sets coordinate c in `x`: the free vertices from `free` (one value per
+  /// free unknown, the affine parts skipped), the fixed ones on `box`'s faces
+  void set_coordinate(int c, const Eigen::VectorXd& free, const Axis_box& box,
+                      std::vector<Vec3>& x) const {
+    const Axis_system& s = axis[c];
+    for (std::size_t i = 0; i < s.free_unknowns.size(); ++i)
+      if (s.free_unknowns[i] < x.size()) x[s.free_unknowns[i]][c] = free(Eigen::Index(i));
+    const Eigen::VectorXd fixed = face_values(c, box);
+    for (std::size_t f = 0; f < s.fixed_vertices.size(); ++f)
+      x[s.fixed_vertices[f]][c] = fixed(Eigen::Index(f));
+  }
+
   /// `result`'s smallest det J and its count of inverted tetrahedra; a det
   /// that is not a number counts as inverted (a NaN solve was returned as
   /// fold-free with `d <= 0`)
@@ -649,7 +670,6 @@ void Resizing_solver::Impl::first_global_step(const Vec3& scale, double uniform_
                                               const std::vector<Region_motion>& motions,
                                               std::vector<Vec3>& x) const {
   for (int c = 0; c < 3; ++c) {
-    const Axis_system& s = axis[c];
     const First_step_basis& b = first_step[c];
     Eigen::VectorXd solution =
         uniform_scale * b.by_uniform_scale + b.by_box_centre + scale[c] * by_box_scale[c];
@@ -658,12 +678,7 @@ void Resizing_solver::Impl::first_global_step(const Vec3& scale, double uniform_
       for (int j = 0; j < 3; ++j)
         solution += motions[r].linear[c][j] * b.regions[r].by_linear[std::size_t(j)];
     }
-    for (std::size_t i = 0; i < s.free_unknowns.size(); ++i)
-      if (s.free_unknowns[i] < x.size())  // not a symmetry's affine part
-        x[s.free_unknowns[i]][c] = solution(Eigen::Index(i));
-    const Eigen::VectorXd fixed = face_values(c, mesh.box.scaled(scale));
-    for (std::size_t f = 0; f < s.fixed_vertices.size(); ++f)
-      x[s.fixed_vertices[f]][c] = fixed(Eigen::Index(f));
+    set_coordinate(c, solution, mesh.box.scaled(scale), x);
   }
 }
 
@@ -695,16 +710,11 @@ std::size_t Resizing_solver::Impl::global_step(const Vec3& scale,
     const Eigen::VectorXd rhs = s.free_part(full) - s.free_fixed * fixed;
     // PCG starts from the previous iterate; the symmetries' affine parts
     // (not kept between steps) from 0
-    Eigen::VectorXd guess = Eigen::VectorXd::Zero(rhs.size());
-    if (options.pcg_warm_start)
-      for (std::size_t i = 0; i < s.free_unknowns.size(); ++i)
-        if (s.free_unknowns[i] < x.size()) guess(Eigen::Index(i)) = x[s.free_unknowns[i]][c];
+    const Eigen::VectorXd guess =
+        options.pcg_warm_start ? free_values(c, x) : Eigen::VectorXd::Zero(rhs.size());
     const Eigen::VectorXd solution = s.solver->solve(rhs, guess);
     iterations += s.solver->iterations();
-    for (std::size_t i = 0; i < s.free_unknowns.size(); ++i)
-      if (s.free_unknowns[i] < x.size()) x[s.free_unknowns[i]][c] = solution(Eigen::Index(i));
-    for (std::size_t f = 0; f < s.fixed_vertices.size(); ++f)
-      x[s.fixed_vertices[f]][c] = fixed(Eigen::Index(f));
+    set_coordinate(c, solution, target_box, x);
   }
   return iterations;
 }
@@ -826,14 +836,9 @@ Solve_result Resizing_solver::rescaled(const Solve_result& solved, const Vec3& s
   result.box_scale = scale;
   result.positions = solved.positions;
   for (int c = 0; c < 3; ++c) {
-    const Impl::Axis_system& s = m.axis[c];
     const double change = scale[c] - solved.box_scale[c];
-    for (std::size_t i = 0; i < s.free_unknowns.size(); ++i)
-      if (s.free_unknowns[i] < result.positions.size())
-        result.positions[s.free_unknowns[i]][c] += change * m.by_box_scale[c](Eigen::Index(i));
-    const Eigen::VectorXd fixed = m.face_values(c, m.mesh.box.scaled(scale));
-    for (std::size_t f = 0; f < s.fixed_vertices.size(); ++f)
-      result.positions[s.fixed_vertices[f]][c] = fixed(Eigen::Index(f));
+    m.set_coordinate(c, m.free_values(c, solved.positions) + change * m.by_box_scale[c],
+                     m.mesh.box.scaled(scale), result.positions);
   }
   result.solve_seconds = seconds_since(t0);
   m.measure_folds(result);
