@@ -11,9 +11,12 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
+#include <type_traits>
 #include <unistd.h>
 
 namespace CGAL {
@@ -58,40 +61,147 @@ void validate(const std::string& path, const Polygon_soup& soup) {
   if (!some_area) throw Input_error(path + ": every face is degenerate (zero area)");
 }
 
-// CGAL 5.5's PLY reader fails on three malformed headers, refused first: a
+// A PLY body as CGAL 5.5's reader reads it: per element, the item count and
+// the properties it reads, in order (a property of a type it does not know it
+// skips: reads nothing for it).
+struct Ply_layout {
+  enum Format { ascii, binary_little_endian, binary_big_endian } format = ascii;
+  struct Property {
+    std::string count_type;  // empty for a scalar
+    std::string value_type;
+  };
+  struct Element {
+    std::size_t items = 0;
+    std::vector<Property> properties;
+  };
+  std::vector<Element> elements;
+};
+
+bool is_ply_type(const std::string& type) {
+  for (const char* known : {"char", "int8", "uchar", "uint8", "short", "int16", "ushort", "uint16",
+                            "int", "int32", "uint", "uint32", "float", "float32", "double",
+                            "float64"})
+    if (type == known) return true;
+  return false;
+}
+
+// CGAL 5.5's PLY reader fails on three malformed headers, refused here: a
 // `property` line before any `element` (added to the back() of the empty
 // element list), a vertex coordinate x, y or z that is not a float or a
 // double (read as one through a null pointer), and an element counting more
 // items than the file has bytes (an element without properties is counted
-// through, for ever). Empty if none.
-std::string ply_header_problem(const std::string& path) {
-  std::error_code ec;
-  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
-  std::ifstream in(path, std::ios::binary);
+// through, for ever). Reads the header from `in` into `layout`, leaving `in`
+// at the body; the problem, or empty.
+std::string read_ply_header(std::istream& in, std::uintmax_t bytes, Ply_layout& layout) {
   std::string line, keyword, element;
-  bool in_element = false;
   for (int number = 1; std::getline(in, line); ++number) {
-    if (number <= 2) continue;  // as for CGAL, the signature and format lines whatever they hold
     std::istringstream words(line);
+    if (number == 1) continue;  // the signature: CGAL checks it
+    if (number == 2) {          // the format line for CGAL, whatever it holds
+      std::string tag, format;
+      words >> tag >> format;
+      if (format == "binary_little_endian") layout.format = Ply_layout::binary_little_endian;
+      if (format == "binary_big_endian") layout.format = Ply_layout::binary_big_endian;
+      continue;
+    }
     if (!(words >> keyword) || keyword == "end_header") break;
     if (keyword == "element") {
       std::size_t items = 0;  // read as CGAL reads it
       if (words >> element >> items && items > bytes)
         return "element " + element + " of " + std::to_string(items) + " items";
-      in_element = true;
+      layout.elements.push_back({items, {}});
     } else if (keyword == "property") {
-      if (!in_element) return "a property outside any element";
-      std::string type, name, index_type;
-      words >> type >> name;
-      if (type == "list") words >> index_type >> name;  // list COUNT_TYPE INDEX_TYPE NAME
-      const bool real =
-          type == "float" || type == "float32" || type == "double" || type == "float64";
+      if (layout.elements.empty()) return "a property outside any element";
+      Ply_layout::Property property;
+      std::string name;
+      words >> property.value_type >> name;
+      const bool list = property.value_type == "list";
+      if (list) {  // list COUNT_TYPE VALUE_TYPE NAME
+        property.count_type = name;
+        words >> property.value_type >> name;
+      }
+      const bool real = !list && (property.value_type == "float" ||
+                                  property.value_type == "float32" ||
+                                  property.value_type == "double" ||
+                                  property.value_type == "float64");
       if ((element == "vertex" || element == "vertices") &&
           (name == "x" || name == "y" || name == "z") && !real)
-        return "vertex coordinate " + name + " of type " + type;
+        return "vertex coordinate " + name + " of type " +
+               (list ? std::string("list") : property.value_type);
+      if (is_ply_type(property.value_type) && (!list || is_ply_type(property.count_type)))
+        layout.elements.back().properties.push_back(property);
     }
   }
   return "";
+}
+
+// The next value of C++ type T from a PLY body, read as CGAL 5.5's
+// PLY_read_number::read() reads it; false once the stream fails.
+template <typename T>
+bool read_ply_value(std::istream& in, Ply_layout::Format format, double& value) {
+  T t{};
+  if (format == Ply_layout::ascii) {
+    if constexpr (sizeof(T) == 1) {  // CGAL reads a char type through a short
+      std::conditional_t<std::is_signed_v<T>, short, unsigned short> wide;
+      if (in >> wide) t = T(wide);
+    } else if constexpr (std::is_floating_point_v<T>) {
+      in >> CGAL::IO::iformat(t);
+    } else {
+      in >> t;
+    }
+  } else {
+    char raw[sizeof(T)];
+    in.read(raw, sizeof(T));
+    if (format == Ply_layout::binary_big_endian) std::reverse(raw, raw + sizeof(T));
+    std::memcpy(&t, raw, sizeof(T));
+  }
+  value = double(t);
+  return bool(in);
+}
+
+bool read_ply_value(std::istream& in, Ply_layout::Format format, const std::string& type,
+                    double& value) {
+  if (type == "char" || type == "int8") return read_ply_value<std::int8_t>(in, format, value);
+  if (type == "uchar" || type == "uint8") return read_ply_value<std::uint8_t>(in, format, value);
+  if (type == "short" || type == "int16") return read_ply_value<std::int16_t>(in, format, value);
+  if (type == "ushort" || type == "uint16")
+    return read_ply_value<std::uint16_t>(in, format, value);
+  if (type == "int" || type == "int32") return read_ply_value<std::int32_t>(in, format, value);
+  if (type == "uint" || type == "uint32") return read_ply_value<std::uint32_t>(in, format, value);
+  if (type == "float" || type == "float32") return read_ply_value<float>(in, format, value);
+  return read_ply_value<double>(in, format, value);
+}
+
+// CGAL 5.5's PLY reader sizes each list by its count before reading what it
+// counts: a binary count of 2^31 in a 200-byte file allocated 8 GB. Walks
+// the body as CGAL reads it and names the first list count that is negative
+// or beyond the file size (every value takes a byte at least); empty if
+// none. A truncated or malformed body is CGAL's to refuse.
+std::string ply_list_problem(std::istream& in, std::uintmax_t bytes, const Ply_layout& layout) {
+  double count = 1, value = 0;
+  for (const Ply_layout::Element& element : layout.elements)
+    for (std::size_t item = 0; item < element.items; ++item)
+      for (const Ply_layout::Property& property : element.properties) {
+        const bool list = !property.count_type.empty();
+        if (list && !read_ply_value(in, layout.format, property.count_type, count)) return "";
+        if (!(count >= 0 && count <= double(bytes)))
+          return "a list of " + (std::ostringstream() << std::setprecision(17) << count).str() +
+                 " values";
+        for (std::size_t i = 0; i < (list ? std::size_t(count) : 1); ++i)
+          if (!read_ply_value(in, layout.format, property.value_type, value)) return "";
+      }
+  return "";
+}
+
+// What makes CGAL 5.5's PLY reader fail in the header or the body's list
+// counts (above); empty if nothing does.
+std::string ply_problem(const std::string& path) {
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  std::ifstream in(path, std::ios::binary);
+  Ply_layout layout;
+  const std::string header = read_ply_header(in, bytes, layout);
+  return header.empty() ? ply_list_problem(in, bytes, layout) : header;
 }
 
 // CGAL 5.5's OFF reader trusts the counts in the file: it allocates the
@@ -153,9 +263,8 @@ Polygon_soup read_model(const std::string& path) {
     if (!probe) throw Input_error(path + ": cannot be opened for reading");
   }
   if (lower_extension(path) == ".ply") {
-    const std::string problem = ply_header_problem(path);
-    if (!problem.empty())
-      throw Input_error(path + ": unreadable mesh (PLY header: " + problem + ")");
+    const std::string problem = ply_problem(path);
+    if (!problem.empty()) throw Input_error(path + ": unreadable mesh (PLY: " + problem + ")");
   }
   if (lower_extension(path) == ".off" && off_counts_exceed_file(path))
     throw Input_error(path + ": unreadable mesh (a count larger than the file)");

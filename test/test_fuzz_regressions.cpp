@@ -9,6 +9,8 @@
 #include <CGAL/Content_aware_resizing_3/protective_mesh.h>
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -70,6 +72,47 @@ TEST(FuzzRegressions, PlyElementCountBeyondTheFileIsAnInputError) {
       "property float z\nelement padding 1000000000000000\nelement face 1\n"
       "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   EXPECT_THROW(CAR::read_model(path), CAR::Input_error);
+}
+
+// fuzz_model_reader: CGAL's PLY reader sized a binary face list by its
+// int32 count of 2^31 - 1 before reading it (8 GB for a 200-byte file)
+TEST(FuzzRegressions, PlyListCountsBeyondTheFileAreInputErrors) {
+  const std::string header =
+      "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list int int vertex_indices\nend_header\n";
+  std::string vertices(9 * sizeof(float), '\0');
+  const float one = 1;
+  std::memcpy(&vertices[3 * sizeof(float)], &one, sizeof one);  // (0 0 0) (1 0 0) (0 1 0)
+  std::memcpy(&vertices[7 * sizeof(float)], &one, sizeof one);
+  const auto face = [](std::int32_t count) {
+    const std::int32_t values[4] = {count, 0, 1, 2};
+    return std::string(reinterpret_cast<const char*>(values), sizeof values);
+  };
+  // refused before CGAL reads them: CGAL would allocate first, then fail
+  const auto refusal = [](const std::string& path) {
+    try {
+      CAR::read_model(path);
+    } catch (const CAR::Input_error& e) {
+      return std::string(e.what()).substr(path.size());
+    }
+    return std::string("read");
+  };
+  const std::string binary = "ply\nformat binary_little_endian 1.0\n" + header + vertices;
+  EXPECT_EQ(refusal(model_file("huge_list.ply", binary + face(2147483647))),
+            ": unreadable mesh (PLY: a list of 2147483647 values)");
+  EXPECT_EQ(refusal(model_file("negative_list.ply", binary + face(-1))),
+            ": unreadable mesh (PLY: a list of -1 values)");
+  // read as an unsigned count, an ASCII -1 is 2^32 - 1
+  std::string unsigned_header = header;
+  unsigned_header.replace(unsigned_header.find("list int"), 8, "list uint");
+  const std::string ascii =
+      "ply\nformat ascii 1.0\n" + unsigned_header + "0 0 0\n1 0 0\n0 1 0\n";
+  EXPECT_EQ(refusal(model_file("minus_one_list.ply", ascii + "-1 0 1 2\n")),
+            ": unreadable mesh (PLY: a list of 4294967295 values)");
+  // the same files with the true count read
+  EXPECT_EQ(CAR::read_model(model_file("good_binary.ply", binary + face(3))).polygons.size(), 1u);
+  EXPECT_EQ(CAR::read_model(model_file("good_ascii.ply", ascii + "3 0 1 2\n")).polygons.size(),
+            1u);
 }
 
 // fuzz_model_reader: CGAL's OFF reader converted a face's vertex count of
