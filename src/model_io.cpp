@@ -90,8 +90,8 @@ bool is_ply_type(const std::string& type) {
 // element list), a vertex coordinate x, y or z that is not a float or a
 // double (read as one through a null pointer), and an element counting more
 // items than the file has bytes (an element without properties is counted
-// through, for ever). Reads the header from `in` into `layout`, leaving `in`
-// at the body; the problem, or empty.
+// through, for ever); also a header without its end. Reads the header from
+// `in` into `layout`, leaving `in` at the body; the problem, or empty.
 std::string read_ply_header(std::istream& in, std::uintmax_t bytes, Ply_layout& layout) {
   std::string line, keyword, element;
   for (int number = 1; std::getline(in, line); ++number) {
@@ -104,7 +104,8 @@ std::string read_ply_header(std::istream& in, std::uintmax_t bytes, Ply_layout& 
       if (format == "binary_big_endian") layout.format = Ply_layout::binary_big_endian;
       continue;
     }
-    if (!(words >> keyword) || keyword == "end_header") break;
+    if (!(words >> keyword)) return "an empty header line";
+    if (keyword == "end_header") return "";
     if (keyword == "element") {
       std::size_t items = 0;  // read as CGAL reads it
       if (words >> element >> items && items > bytes)
@@ -132,7 +133,8 @@ std::string read_ply_header(std::istream& in, std::uintmax_t bytes, Ply_layout& 
         layout.elements.back().properties.push_back(property);
     }
   }
-  return "";
+  // CGAL then reads the body from the failed stream, values it never set
+  return "no end_header line";
 }
 
 // The next value of C++ type T from a PLY body, read as CGAL 5.5's
@@ -173,35 +175,38 @@ bool read_ply_value(std::istream& in, Ply_layout::Format format, const std::stri
 }
 
 // CGAL 5.5's PLY reader sizes each list by its count before reading what it
-// counts: a binary count of 2^31 in a 200-byte file allocated 8 GB. Walks
-// the body as CGAL reads it and names the first list count that is negative
-// or beyond the file size (every value takes a byte at least); empty if
-// none. A truncated or malformed body is CGAL's to refuse.
-std::string ply_list_problem(std::istream& in, std::uintmax_t bytes, const Ply_layout& layout) {
+// counts: a binary count of 2^31 in a 200-byte file allocated 8 GB, and a
+// count cut off by the end of the file is a value it never set. Walks the
+// body as CGAL reads it and names the first list count that is negative or
+// beyond the file size (every value takes a byte at least), or a body that
+// ends early; empty if neither.
+std::string ply_body_problem(std::istream& in, std::uintmax_t bytes, const Ply_layout& layout) {
+  const std::string truncated = "the body ends before its last element";
   double count = 1, value = 0;
   for (const Ply_layout::Element& element : layout.elements)
     for (std::size_t item = 0; item < element.items; ++item)
       for (const Ply_layout::Property& property : element.properties) {
         const bool list = !property.count_type.empty();
-        if (list && !read_ply_value(in, layout.format, property.count_type, count)) return "";
+        if (list && !read_ply_value(in, layout.format, property.count_type, count))
+          return truncated;
         if (!(count >= 0 && count <= double(bytes)))
           return "a list of " + (std::ostringstream() << std::setprecision(17) << count).str() +
                  " values";
         for (std::size_t i = 0; i < (list ? std::size_t(count) : 1); ++i)
-          if (!read_ply_value(in, layout.format, property.value_type, value)) return "";
+          if (!read_ply_value(in, layout.format, property.value_type, value)) return truncated;
       }
   return "";
 }
 
-// What makes CGAL 5.5's PLY reader fail in the header or the body's list
-// counts (above); empty if nothing does.
+// What makes CGAL 5.5's PLY reader fail in the header or the body (above);
+// empty if nothing does.
 std::string ply_problem(const std::string& path) {
   std::error_code ec;
   const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
   std::ifstream in(path, std::ios::binary);
   Ply_layout layout;
   const std::string header = read_ply_header(in, bytes, layout);
-  return header.empty() ? ply_list_problem(in, bytes, layout) : header;
+  return header.empty() ? ply_body_problem(in, bytes, layout) : header;
 }
 
 // CGAL 5.5's OFF reader trusts the counts in the file: it allocates the

@@ -75,7 +75,8 @@ TEST(FuzzRegressions, PlyElementCountBeyondTheFileIsAnInputError) {
 }
 
 // fuzz_model_reader: CGAL's PLY reader sized a binary face list by its
-// int32 count of 2^31 - 1 before reading it (8 GB for a 200-byte file)
+// int32 count of 2^31 - 1 before reading it (8 GB for a 200-byte file), and
+// by a count it never read in a header without end_header (3 GB)
 TEST(FuzzRegressions, PlyListCountsBeyondTheFileAreInputErrors) {
   const std::string header =
       "element vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
@@ -109,6 +110,13 @@ TEST(FuzzRegressions, PlyListCountsBeyondTheFileAreInputErrors) {
       "ply\nformat ascii 1.0\n" + unsigned_header + "0 0 0\n1 0 0\n0 1 0\n";
   EXPECT_EQ(refusal(model_file("minus_one_list.ply", ascii + "-1 0 1 2\n")),
             ": unreadable mesh (PLY: a list of 4294967295 values)");
+  // cut off at a count, or without an end to its header, CGAL reads values it never set
+  EXPECT_EQ(refusal(model_file("cut_at_count.ply", binary)),
+            ": unreadable mesh (PLY: the body ends before its last element)");
+  std::string endless = ascii;
+  endless.erase(endless.find("end_header"), 11);  // and its newline
+  EXPECT_EQ(refusal(model_file("no_end_header.ply", endless)),
+            ": unreadable mesh (PLY: no end_header line)");
   // the same files with the true count read
   EXPECT_EQ(CAR::read_model(model_file("good_binary.ply", binary + face(3))).polygons.size(), 1u);
   EXPECT_EQ(CAR::read_model(model_file("good_ascii.ply", ascii + "3 0 1 2\n")).polygons.size(),
