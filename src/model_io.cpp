@@ -108,8 +108,8 @@ std::string read_ply_header(std::istream& in, std::uintmax_t bytes, Ply_layout& 
     if (keyword == "end_header") return "";
     if (keyword == "element") {
       std::size_t items = 0;  // read as CGAL reads it
-      if (words >> element >> items && items > bytes)
-        return "element " + element + " of " + std::to_string(items) + " items";
+      if (!(words >> element >> items)) return "an element without its count";
+      if (items > bytes) return "element " + element + " of " + std::to_string(items) + " items";
       layout.elements.push_back({items, {}});
     } else if (keyword == "property") {
       if (layout.elements.empty()) return "a property outside any element";
@@ -184,7 +184,7 @@ std::string ply_body_problem(std::istream& in, std::uintmax_t bytes, const Ply_l
   const std::string truncated = "the body ends before its last element";
   double count = 1, value = 0;
   for (const Ply_layout::Element& element : layout.elements)
-    for (std::size_t item = 0; item < element.items; ++item)
+    for (std::size_t item = 0; item < element.items && !element.properties.empty(); ++item)
       for (const Ply_layout::Property& property : element.properties) {
         const bool list = !property.count_type.empty();
         if (list && !read_ply_value(in, layout.format, property.count_type, count))

@@ -117,6 +117,12 @@ TEST(FuzzRegressions, PlyListCountsBeyondTheFileAreInputErrors) {
   endless.erase(endless.find("end_header"), 11);  // and its newline
   EXPECT_EQ(refusal(model_file("no_end_header.ply", endless)),
             ": unreadable mesh (PLY: no end_header line)");
+  // an element count too large for size_t: CGAL refuses the line, the walk must not
+  // count to SIZE_MAX
+  std::string overflow = ascii;
+  overflow.insert(overflow.find("element face"), "element padding " + std::string(40, '9') + "\n");
+  EXPECT_EQ(refusal(model_file("count_overflow.ply", overflow)),
+            ": unreadable mesh (PLY: an element without its count)");
   // the same files with the true count read
   EXPECT_EQ(CAR::read_model(model_file("good_binary.ply", binary + face(3))).polygons.size(), 1u);
   EXPECT_EQ(CAR::read_model(model_file("good_ascii.ply", ascii + "3 0 1 2\n")).polygons.size(),
