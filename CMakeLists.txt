@@ -64,9 +64,16 @@ add_library(content_aware_resizing_3
   src/model_resizer.cpp
   src/model_io.cpp
   src/surface_mesh_instantiation.cpp)
+add_library(Content_aware_resizing_3::content_aware_resizing_3 ALIAS content_aware_resizing_3)
+# version.h, generated from project()'s version into the build tree's include/
+set(CAR3_GENERATED_INCLUDE_DIR "${CMAKE_CURRENT_BINARY_DIR}/include")
+configure_file(cmake/version.h.in
+               "${CAR3_GENERATED_INCLUDE_DIR}/CGAL/Content_aware_resizing_3/version.h" @ONLY)
+include(GNUInstallDirs)
 target_include_directories(content_aware_resizing_3 PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
+  $<BUILD_INTERFACE:${CAR3_GENERATED_INCLUDE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(content_aware_resizing_3 PUBLIC CGAL::CGAL Eigen3::Eigen TBB::tbb Threads::Threads)
 target_compile_definitions(content_aware_resizing_3 PUBLIC CGAL_EIGEN3_ENABLED)
 if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
@@ -80,13 +87,39 @@ else()
 endif()
 
 # what the command-line tools share: options, reports, pictures (libpng)
-add_library(car_tools STATIC src/tools/cli_options.cpp src/tools/report.cpp src/tools/render.cpp)
+add_library(car_tools STATIC src/tools/cli_options.cpp src/tools/report.cpp src/tools/render.cpp
+                             src/tools/report_pictures.cpp)
 target_include_directories(car_tools PUBLIC src/tools)
 target_link_libraries(car_tools PUBLIC content_aware_resizing_3 PNG::PNG)
 add_executable(car_resize src/tools/car_resize.cpp)
 target_link_libraries(car_resize PRIVATE car_tools)
 add_executable(car_scene src/tools/car_scene.cpp)
 target_link_libraries(car_scene PRIVATE content_aware_resizing_3)
+
+# --- cmake --install: the headers, the library, the tools, the licence and a
+# package configuration, so that another project does
+#   find_package(Content_aware_resizing_3 REQUIRED)
+#   target_link_libraries(app PRIVATE Content_aware_resizing_3::content_aware_resizing_3)
+# (test/install_consumer.sh builds such a project against an installed tree)
+include(CMakePackageConfigHelpers)
+set(CAR3_CMAKE_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/Content_aware_resizing_3")
+install(TARGETS content_aware_resizing_3 EXPORT Content_aware_resizing_3Targets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS car_resize car_scene RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ "${CAR3_GENERATED_INCLUDE_DIR}/"
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT Content_aware_resizing_3Targets NAMESPACE Content_aware_resizing_3::
+        DESTINATION ${CAR3_CMAKE_DIR})
+configure_package_config_file(cmake/Content_aware_resizing_3Config.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/Content_aware_resizing_3Config.cmake"
+  INSTALL_DESTINATION ${CAR3_CMAKE_DIR})
+# before 1.0 a minor version may change the interface
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/Content_aware_resizing_3ConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/Content_aware_resizing_3Config.cmake"
+              "${CMAKE_CURRENT_BINARY_DIR}/Content_aware_resizing_3ConfigVersion.cmake"
+        DESTINATION ${CAR3_CMAKE_DIR})
+install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # Debian's CGAL sample models, for tests and benchmarks on real data.
 set(CAR3_CGAL_DATA_ARCHIVE "/usr/share/doc/libcgal-dev/data.tar.gz" CACHE FILEPATH

@@ -38,6 +38,12 @@ add_test(NAME cli_contract
     bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract.sh ${CMAKE_CURRENT_BINARY_DIR}/cli)
 set_tests_properties(cli_contract PROPERTIES TIMEOUT ${car3_cli_timeout})
 
+# cmake --install, then an outside project built against the installed tree
+add_test(NAME install_consumer
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.sh ${CMAKE_BINARY_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/install_consumer ${PROJECT_SOURCE_DIR}/data/barbell.off)
+set_tests_properties(install_consumer PROPERTIES TIMEOUT ${car3_test_timeout})
+
 # No fold-over on random scenes: the first 20 seeds (200 in the long run,
 # bench/CMakeLists.txt).
 add_test(NAME random_folds

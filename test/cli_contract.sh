@@ -41,6 +41,13 @@ check "paper energy runs" test $? -eq 0
 check "same number of vertex lines" test "$(head -2 paper.off | tail -1)" = "$(head -2 barbell.off | tail -1)"
 check "faces kept exactly" cmp -s <(tail -n 6896 paper.off) <(tail -n 6896 barbell.off)
 check "report has importance.ply" grep -q "property float importance" rep/importance.ply
+is_png() { test "$(head -c 4 "$1" | tail -c 3)" = PNG; }
+for picture in importance symmetry resizing distortion; do
+  check "report has $picture.png" is_png rep/$picture.png
+done
+check "distortion.ply: every triangle" grep -q "element face 6896" rep/distortion.ply
+check "distortion.ply: per-face anisotropy" grep -q "property float naive_anisotropy" rep/distortion.ply
+check "distortion.ply: a model" "$CAR_RESIZE" rep/distortion.ply --analyze --report disrep --quiet
 "$CAR_RESIZE" barbell.off -o pcg.off --scale 1.5 1 1 --linear-solver pcg --tets 5000 --report pcgrep --quiet
 check "pcg runs" test $? -eq 0
 check "pcg reported" grep -q '"factorization": "Eigen ConjugateGradient' pcgrep/report.json
@@ -67,9 +74,14 @@ check "analysis reports symmetries" grep -q '"type": "reflection"' ana/report.js
 check "analysis writes no resizing" test -z "$(grep -l '"quality"' ana/report.json || true)"
 check "importance.ply has every vertex" grep -q "element vertex 3456" ana/importance.ply
 check "importance.ply has colours" grep -q "property uchar red" ana/importance.ply
+check "analysis pictures its symmetries" is_png ana/symmetry.png
+check "analysis pictures no resizing" test ! -e ana/resizing.png -a ! -e ana/distortion.ply
 "$CAR_RESIZE" --help >help.txt
 check "help: exit 0" test $? -eq 0
 check "help" grep -q "usage: car_resize" help.txt
+"$CAR_RESIZE" --version >version.txt
+check "version: exit 0" test $? -eq 0
+check "version" grep -Eq "^car_resize [0-9]+\.[0-9]+\.[0-9]+ \(Content_aware_resizing_3; CGAL 5\." version.txt
 
 # --- user control: a turned wheel, repeated resizing, a scene in several files
 "$CAR_SCENE" car car.off --important-ids wheels.txt >/dev/null || exit 1

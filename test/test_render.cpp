@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "render.h"
+#include "report_pictures.h"
 
 namespace CAR = CGAL::Content_aware_resizing_3;
 using CAR::cli::Colour_binding;
@@ -322,10 +323,33 @@ TEST(RenderLayout, ComposePanelsHasTheDocumentedSize) {
   EXPECT_EQ(plain.pixel(pad + 10, pad + line + 30), layout.background);  // below the short panel
   EXPECT_TRUE(contains(plain, layout.ink));                              // the titles
 
-  const Image headed = CAR::cli::compose_panels(panels, {"a", "b"}, "heading");
+  const Image headed = CAR::cli::compose_panels(panels, {"a", "b"}, "head");
   EXPECT_EQ(headed.width, plain.width);
   EXPECT_EQ(headed.height, plain.height + line);
   EXPECT_THROW(CAR::cli::compose_panels(panels, {"a"}), std::invalid_argument);
+  // a heading wider than the panels widens the picture, the panels centred under it
+  const std::string wide(40, 'w');
+  const Image widened = CAR::cli::compose_panels(panels, {"a", "b"}, wide);
+  EXPECT_EQ(widened.width, CAR::cli::text_width(wide, layout.title_scale) + 2 * pad);
+  const int left = (widened.width - plain.width) / 2;
+  EXPECT_EQ(widened.pixel(left + pad, pad + 2 * line), red);
+  EXPECT_EQ(widened.pixel(left + 2 * pad + 30, pad + 2 * line), green);
+}
+
+TEST(RenderLayout, KeyShowsEveryColourBesideItsLabel) {
+  const Rgb red{{255, 0, 0}}, green{{0, 255, 0}};
+  const CAR::cli::Layout layout;
+  const Image picture(600, 100, white);
+  const Image keyed = CAR::cli::append_key(picture, {{red, "one"}, {green, "two"}});
+  EXPECT_EQ(keyed.width, 600);
+  EXPECT_EQ(keyed.height, 100 + CAR::cli::text_height(layout.label_scale) + 2 * layout.padding);
+  EXPECT_TRUE(contains(keyed, red));
+  EXPECT_TRUE(contains(keyed, green));
+  EXPECT_TRUE(contains(keyed, layout.ink));
+  // a key wider than the picture widens it
+  const Image narrow = CAR::cli::append_key(Image(20, 20, white), {{red, "a long label"}});
+  EXPECT_GT(narrow.width, CAR::cli::text_width("a long label", layout.label_scale));
+  EXPECT_TRUE(contains(narrow, red));
 }
 
 TEST(RenderLayout, LegendShowsTheWholeColourRange) {
@@ -374,4 +398,78 @@ TEST(RenderPng, UnwritablePathThrowsOneLine) {
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
   }
   EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+// --- the report's pictures (report_pictures.h)
+
+TEST(ReportPictures, DistortionScaleTopIsTheNaive98thPercentile) {
+  std::vector<double> naive;
+  for (int i = 0; i < 100; ++i) naive.push_back(i);
+  naive.push_back(std::numeric_limits<double>::quiet_NaN());  // ignored
+  EXPECT_EQ(CAR::cli::distortion_colour_max(naive), 97);
+  // a uniform scaling distorts nothing: the scale still spans something
+  EXPECT_EQ(CAR::cli::distortion_colour_max(std::vector<double>(10, 0.0)), 1);
+  EXPECT_EQ(CAR::cli::distortion_colour_max({}), 1);
+}
+
+// pixels of the panels (above the key) of a hue well away from the others:
+// orange-ish (red over blue) or blue-ish
+std::size_t hued(const Image& image, int more, int less) {
+  const CAR::cli::Layout layout;
+  const int key = CAR::cli::text_height(layout.label_scale) + 2 * layout.padding;
+  std::size_t n = 0;
+  for (int y = 0; y < image.height - key; ++y)
+    for (int x = 0; x < image.width; ++x)
+      n += image.pixel(x, y)[more] > image.pixel(x, y)[less] + 80;
+  return n;
+}
+std::size_t reddish(const Image& image) { return hued(image, 0, 2); }
+std::size_t bluish(const Image& image) { return hued(image, 2, 0); }
+
+TEST(ReportPictures, SymmetryPanelsColourEachSideOfAMirror) {
+  // two quads in the plane y = 0, mirror images about x = 0
+  std::vector<CAR::Vec3> points;
+  Triangles triangles;
+  add_quad(points, triangles, 0, -2, -1);
+  add_quad(points, triangles, 0, 1, 2);
+  CAR::Symmetry_relation mirror;
+  mirror.support = {0, 1, 2, 3, 4, 5, 6, 7};
+  const Image one = CAR::cli::symmetry_picture(points, triangles, {mirror});
+  // the left quad's (x < 0) vertices orange, the right's blue, well apart
+  const Image left = CAR::cli::symmetry_picture({points.begin(), points.begin() + 4},
+                                                {triangles[0], triangles[1]}, {mirror});
+  EXPECT_GT(reddish(left), 1000u);
+  EXPECT_EQ(bluish(left), 0u);
+  EXPECT_GT(bluish(one), 1000u);
+  EXPECT_GT(reddish(one), 1000u);
+  // a vertex the relation does not relate is grey
+  mirror.support = {};
+  const Image none_related = CAR::cli::symmetry_picture(points, triangles, {mirror});
+  EXPECT_EQ(reddish(none_related) + bluish(none_related), 0u);
+  // no relation: one plain panel, no key
+  const Image plain = CAR::cli::symmetry_picture(points, triangles, {});
+  EXPECT_EQ(reddish(plain) + bluish(plain), 0u);
+  EXPECT_LT(plain.width, one.width);
+  // at most max_panels panels
+  const Image capped = CAR::cli::symmetry_picture(points, triangles, {mirror, mirror, mirror}, 2);
+  EXPECT_EQ(capped.width, CAR::cli::symmetry_picture(points, triangles, {mirror, mirror}).width);
+}
+
+TEST(ReportPictures, DistortionOfAShapeKeptIsDarkAndOfAStretchIsLight) {
+  std::vector<CAR::Vec3> points;
+  Triangles triangles;
+  add_quad(points, triangles, 0, 0, 1);
+  const std::vector<double> kept(2, 0.0), stretched(2, 1.0);
+  const Image picture =
+      CAR::cli::distortion_picture(points, points, triangles, stretched, kept, 1.0);
+  // left panel (naive) in the light end of the scale, right panel (result) in the dark
+  std::size_t light_left = 0, dark_right = 0;
+  for (int y = 0; y < picture.height; ++y)
+    for (int x = 0; x < picture.width; ++x) {
+      const double l = luminance(picture.pixel(x, y));
+      if (x < picture.width / 2 && l > 0.5 && picture.pixel(x, y)[2] < 100) ++light_left;
+      if (x > picture.width / 2 && l < 0.05) ++dark_right;
+    }
+  EXPECT_GT(light_left, 1000u);  // yellow: light, little blue
+  EXPECT_GT(dark_right, 1000u);
 }

@@ -9,7 +9,12 @@
 #include <CGAL/Content_aware_resizing_3/quality.h>
 #include <CGAL/Content_aware_resizing_3/scene_generator.h>
 #include <CGAL/Content_aware_resizing_3/symmetry_detection.h>
+#include <CGAL/Content_aware_resizing_3/version.h>
+#include <CGAL/version.h>
+#include <Eigen/Core>
+#include <boost/version.hpp>
 #include <tbb/global_control.h>
+#include <tbb/version.h>
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -21,8 +26,8 @@
 #include <optional>
 
 #include "cli_options.h"
-#include "render.h"
 #include "report.h"
+#include "report_pictures.h"
 
 namespace CAR = CGAL::Content_aware_resizing_3;
 using Clock = std::chrono::steady_clock;
@@ -186,29 +191,10 @@ const char* source_name(CAR::Importance_source s) {
   return "auto";
 }
 
-// the model coloured by each field, side by side from one camera, one legend
-CAR::cli::Image fields_picture(const std::vector<CAR::Vec3>& points,
-                               const std::vector<std::array<std::size_t, 3>>& triangles,
-                               const std::vector<CAR::cli::Vertex_field>& fields) {
-  const CAR::Axis_box frame = CAR::bounding_box(points);
-  const CAR::cli::View view;
-  const int width = 520, height = CAR::cli::fitting_height(frame, view, width);
-  std::vector<CAR::cli::Image> panels;
-  std::vector<std::string> titles;
-  for (const auto& f : fields) {
-    panels.push_back(
-        CAR::cli::render_mesh(points, triangles, CAR::cli::heat_colours(*f.values, 0, 1),
-                              CAR::cli::Colour_binding::per_vertex, frame, view, width, height));
-    titles.push_back(f.name);
-  }
-  return CAR::cli::append_legend(CAR::cli::compose_panels(panels, titles), "per-vertex value", 0,
-                                 1);
-}
-
 // The importance fields of the report: importance always, the measures
 // that were computed.
-std::vector<CAR::cli::Vertex_field> analysis_fields(const CAR::Model_importance& m) {
-  std::vector<CAR::cli::Vertex_field> fields{{"importance", &m.importance}};
+std::vector<CAR::cli::Field> analysis_fields(const CAR::Model_importance& m) {
+  std::vector<CAR::cli::Field> fields{{"importance", &m.importance}};
   if (!m.saliency.empty()) fields.push_back({"saliency", &m.saliency});
   if (!m.vulnerability.empty()) fields.push_back({"vulnerability", &m.vulnerability});
   return fields;
@@ -227,11 +213,48 @@ CAR::cli::Json analysis_report(const CAR::cli::Options& o, const CAR::Model_impo
   return report;
 }
 
-// The files a report holds besides report.json.
-std::vector<std::string> report_files(const std::string& dir) {
-  const std::filesystem::path d(dir);
-  return {(d / "importance.ply").string(), (d / "importance.png").string(),
-          (d / "report.json").string()};
+// The files of a report: the analysis, then those of a resizing.
+struct Report_files {
+  std::string json, importance_ply, importance_png, symmetry_png;
+  std::string resizing_png, distortion_png, distortion_ply;
+
+  explicit Report_files(const std::string& dir) {
+    const std::filesystem::path d(dir);
+    const auto in = [&](const char* name) { return (d / name).string(); };
+    json = in("report.json");
+    importance_ply = in("importance.ply");
+    importance_png = in("importance.png");
+    symmetry_png = in("symmetry.png");
+    resizing_png = in("resizing.png");
+    distortion_png = in("distortion.png");
+    distortion_ply = in("distortion.ply");
+  }
+  std::vector<std::string> all() const {
+    return {json,         importance_ply, importance_png, symmetry_png,
+            resizing_png, distortion_png, distortion_ply};
+  }
+};
+
+// The report's pictures and distortion PLY of a resizing: the input, naive
+// scaling by `scale` and `result` side by side, and the distortion of each.
+void write_resizing_pictures(const Report_files& files, const CAR::Polygon_soup& input,
+                             const CAR::Triangulated_faces& faces,
+                             const std::vector<CAR::Vec3>& result, const CAR::Vec3& scale) {
+  const std::vector<CAR::Vec3> naive = CAR::naive_scaling(input.points, scale);
+  const auto& triangles = faces.triangles;
+  CAR::cli::write_png_file(
+      files.resizing_png, CAR::cli::resizing_picture(input.points, naive, result, triangles, scale));
+  const auto naive_anisotropy = CAR::face_anisotropy(input.points, naive, triangles);
+  const auto anisotropy = CAR::face_anisotropy(input.points, result, triangles);
+  const double colour_max = CAR::cli::distortion_colour_max(naive_anisotropy);
+  CAR::cli::write_png_file(files.distortion_png,
+                           CAR::cli::distortion_picture(naive, result, triangles, naive_anisotropy,
+                                                        anisotropy, colour_max));
+  CAR::Polygon_soup resized{result, {}};
+  for (const auto& t : triangles) resized.polygons.push_back({t[0], t[1], t[2]});
+  CAR::cli::write_fields_ply(files.distortion_ply, resized, {},
+                             {{"anisotropy", &anisotropy, colour_max},
+                              {"naive_anisotropy", &naive_anisotropy, colour_max}});
 }
 
 // One or more model files read as one scene: their soups concatenated, in
@@ -362,7 +385,7 @@ int run(const CAR::cli::Options& o) {
                                                     std::size_t(o.threads));
   const std::vector<std::string> outputs = o.analyze ? std::vector<std::string>{} : output_paths(o);
   if (!o.report_dir.empty())
-    for (const std::string& file : report_files(o.report_dir)) {
+    for (const std::string& file : Report_files(o.report_dir).all()) {
       for (const auto* files : {&o.inputs, &o.also})
         for (const std::string& input : *files)
           if (same_file(input, file))
@@ -433,25 +456,30 @@ int run(const CAR::cli::Options& o) {
                      .set("saliency", importance.saliency_seconds)
                      .set("vulnerability", importance.vulnerability_seconds)
                      .set("symmetry", symmetry_seconds);
-  // written last, so that a failed run leaves no report
-  const auto write_report = [&] {
+  // written last, so that a failed run leaves no report; `result` is that
+  // of a resizing by `scale`, null for --analyze
+  const auto write_report = [&](const std::vector<CAR::Vec3>* result, const CAR::Vec3& scale) {
     if (o.report_dir.empty()) return;
     std::error_code ec;  // a folder that cannot be made shows as a file that cannot be written
     std::filesystem::create_directories(o.report_dir, ec);
-    const auto files = report_files(o.report_dir);
+    const Report_files files(o.report_dir);
     const auto fields = analysis_fields(importance);
-    CAR::cli::write_fields_ply(files[0], soup, fields);
-    CAR::cli::write_png_file(files[1], fields_picture(soup.points, faces.triangles, fields));
+    CAR::cli::write_fields_ply(files.importance_ply, soup, fields);
+    CAR::cli::write_png_file(files.importance_png,
+                             CAR::cli::fields_picture(soup.points, faces.triangles, fields));
+    CAR::cli::write_png_file(files.symmetry_png,
+                             CAR::cli::symmetry_picture(soup.points, faces.triangles, symmetries));
+    if (result) write_resizing_pictures(files, soup, faces, *result, scale);
     report.set("timings_s", timings.set("total", seconds_since(start)));
     report.set("peak_memory_mb", peak_memory_mb());
-    CAR::cli::write_text_file(files[2], report.dump() + "\n");
+    CAR::cli::write_text_file(files.json, report.dump() + "\n");
   };
   if (o.analyze) {
     if (!o.report_dir.empty())
       report.set("symmetries",
                  symmetry_report(symmetries, user_relations, soup.points, faces.triangles,
                                  nullptr, o.scale));
-    write_report();
+    write_report(nullptr, o.scale);
     log("done");
     return EXIT_SUCCESS;
   }
@@ -522,10 +550,10 @@ int run(const CAR::cli::Options& o) {
   write_models(outputs, written);
   const double write_seconds = seconds_since(t0);
 
+  CAR::Vec3 total{1, 1, 1};
+  for (const CAR::Vec3& s : scales)
+    for (int a = 0; a < 3; ++a) total[a] *= s[a];
   if (!o.report_dir.empty()) {
-    CAR::Vec3 total{1, 1, 1};
-    for (const CAR::Vec3& s : scales)
-      for (int a = 0; a < 3; ++a) total[a] *= s[a];
     report.set("protective_mesh", mesh_report);
     report.set(
         "solver",
@@ -569,7 +597,7 @@ int run(const CAR::cli::Options& o) {
                                total, symmetry_uses));
     report.set("protective_mesh_mirrored_about", mirrored);
   }
-  write_report();
+  write_report(&points, total);
   log("done");
   return EXIT_SUCCESS;
 }
@@ -581,6 +609,16 @@ int main(int argc, char** argv) {
     const CAR::cli::Options options = CAR::cli::parse_command_line(argc, argv);
     if (options.help) {
       std::cout << CAR::cli::usage();
+      return EXIT_SUCCESS;
+    }
+    if (options.version) {
+      std::cout << "car_resize " CGAL_CONTENT_AWARE_RESIZING_3_VERSION
+                   " (Content_aware_resizing_3; CGAL " CGAL_VERSION_STR ", Eigen "
+                << EIGEN_WORLD_VERSION << '.' << EIGEN_MAJOR_VERSION << '.' << EIGEN_MINOR_VERSION
+                << ", oneTBB " << TBB_VERSION_STRING << ", Boost " << BOOST_VERSION / 100000 << '.'
+                << BOOST_VERSION / 100 % 1000 << '.' << BOOST_VERSION % 100
+                << ", linear solver " << CAR::linear_solver_name(CAR::default_linear_solver())
+                << ")\n";
       return EXIT_SUCCESS;
     }
     return run(options);

@@ -136,6 +136,10 @@ Options parse_command_line(int argc, const char* const* argv) {
   };
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
+    if (arg == "--version") {
+      o.version = true;
+      return o;
+    }
     if (arg == "-h" || arg == "--help") {
       o.help = true;
       return o;
@@ -368,7 +372,7 @@ options:
   --margin F         space around the model, fraction of its diagonal (0.1)
   --steps K          progressive steps from scale 1 to the target (1)
   --iterations N     local/global iterations per step (1; 3 protects about
-                     20% better and costs about 50x more per target)
+                     20% better and costs about 20x more per target)
   --rotations        fit rotations in the local step (for parts that turn)
   --energy E         similarity (default) or paper (the paper's literal
                      energy, which reproduces naive scaling)
@@ -377,13 +381,23 @@ options:
                      SimplicialLDLT, the default otherwise) or pcg (conjugate
                      gradients with incomplete Cholesky, relative residual
                      1e-10, warm-started; bench/RESULTS.md compares them)
-  --report DIR       write DIR/report.json (sizes, timings, quality,
-                     symmetries) and
-                     DIR/importance.ply (per-vertex importance, saliency,
-                     vulnerability as properties and colours)
+  --report DIR       write into DIR (made if missing):
+                       report.json     sizes, timings, peak memory, quality
+                                       against naive scaling, symmetries
+                       importance.png  importance, saliency, vulnerability
+                       importance.ply  the same as vertex properties and
+                                       colours (MeshLab, ParaView)
+                       symmetry.png    each symmetry kept, its two sides
+                     and, when resizing:
+                       resizing.png    input | naive scaling | result
+                       distortion.png  per-face anisotropy of naive
+                                       scaling and of the result
+                       distortion.ply  the result with both as face
+                                       properties, coloured by its own
   --threads N        worker threads (default: all cores)
   --quiet            no progress on stderr
   -h, --help         this text
+  --version          the version of car_resize and of its libraries
 
 exit status: 0 success, 2 bad usage or input, 1 no valid result (e.g. a
 fold-over that survived every retry).

@@ -68,6 +68,7 @@ struct Options {
   int threads = 0;  ///< 0: all cores
   bool quiet = false;
   bool help = false;
+  bool version = false;  ///< --version: print the versions, nothing else
 };
 
 /// parses argv; throws Input_error for bad usage

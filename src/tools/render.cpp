@@ -433,16 +433,17 @@ Image compose_panels(const std::vector<Image>& panels, const std::vector<std::st
     throw std::invalid_argument("compose_panels: " + std::to_string(titles.size()) +
                                 " titles for " + std::to_string(panels.size()) + " panels");
   const int pad = layout.padding, line = text_height(layout.title_scale) + pad;
-  int width = pad, tallest = 0;
+  int panels_width = pad, tallest = 0;
   for (const Image& p : panels) {
-    width += p.width + pad;
+    panels_width += p.width + pad;
     tallest = std::max(tallest, p.height);
   }
+  const int width = std::max(panels_width, text_width(heading, layout.title_scale) + 2 * pad);
   const int top = pad + (heading.empty() ? 0 : line);
   Image out(width, top + line + tallest + pad, layout.background);
   draw_text(out, (width - text_width(heading, layout.title_scale)) / 2, pad, heading,
             layout.title_scale, layout.ink);
-  int x = pad;
+  int x = pad + (width - panels_width) / 2;
   for (std::size_t i = 0; i < panels.size(); ++i) {
     const int w = panels[i].width;
     draw_text(out, x + (w - text_width(titles[i], layout.title_scale)) / 2, top, titles[i],
@@ -493,6 +494,29 @@ Image append_legend(const Image& picture, const std::string& label, double min_v
   Image out(width, picture.height + legend_height(layout) + layout.padding, layout.background);
   out.paste(picture, (width - picture.width) / 2, 0);
   draw_legend(out, (width - bar) / 2, picture.height, bar, label, min_value, max_value, layout);
+  return out;
+}
+
+Image append_key(const Image& picture, const std::vector<std::pair<Rgb, std::string>>& entries,
+                 const Layout& layout) {
+  const int text = text_height(layout.label_scale), pad = layout.padding;
+  int key_width = 0;  // swatch, a space, the label; entries apart by two paddings
+  for (const auto& [colour, label] : entries)
+    key_width += text + text_width(" " + label, layout.label_scale) + 2 * pad;
+  key_width -= entries.empty() ? 0 : 2 * pad;
+  const int width = std::max(picture.width, key_width + 2 * pad);
+  Image out(width, picture.height + text + 2 * pad, layout.background);
+  out.paste(picture, (width - picture.width) / 2, 0);
+  int x = (width - key_width) / 2;
+  const int y = picture.height + pad;
+  for (const auto& [colour, label] : entries) {
+    // a frame one pixel outside the swatch keeps a light colour visible
+    out.fill_rectangle(x - 1, y - 1, text + 2, text + 2, layout.ink);
+    out.fill_rectangle(x, y, text, text, colour);
+    x += text;
+    draw_text(out, x, y, " " + label, layout.label_scale, layout.ink);
+    x += text_width(" " + label, layout.label_scale) + 2 * pad;
+  }
   return out;
 }
 

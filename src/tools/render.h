@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -136,8 +137,9 @@ struct Layout {
 
 /// @brief puts `panels` side by side, top-aligned, each under its centred title, with
 /// `heading` (if not empty) on a line above them all. The result is
-/// `sum(widths) + (n + 1) * padding` wide and `padding + [heading line] + title line +
-/// max(heights) + padding` high, each line `text_height(title_scale) + padding`.
+/// `sum(widths) + (n + 1) * padding` wide (or, panels centred, as wide as the heading
+/// and a padding each side) and `padding + [heading line] + title line + max(heights) +
+/// padding` high, each line `text_height(title_scale) + padding`.
 /// Throws std::invalid_argument unless there are as many titles as panels.
 Image compose_panels(const std::vector<Image>& panels, const std::vector<std::string>& titles,
                      const std::string& heading = "", const Layout& layout = {});
@@ -155,6 +157,11 @@ void draw_legend(Image& image, int x, int y, int width, const std::string& label
 /// `layout.legend_bar_width` wide
 Image append_legend(const Image& picture, const std::string& label, double min_value,
                     double max_value, const Layout& layout = {});
+
+/// `picture` with a strip below it holding a centred key of named colours, a swatch
+/// and its label each, on one line; widened (the picture centred) if the key is wider
+Image append_key(const Image& picture, const std::vector<std::pair<Rgb, std::string>>& entries,
+                 const Layout& layout = {});
 
 /// writes `image` as an 8-bit RGB PNG file; throws Input_error (a std::runtime_error)
 /// with a one-line message naming the file if it cannot, and std::invalid_argument for

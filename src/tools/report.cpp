@@ -135,25 +135,36 @@ void write_png_file(const std::string& path, const Image& image) {
 }
 
 void write_fields_ply(const std::string& path, const Polygon_soup& model,
-                      const std::vector<Vertex_field>& fields) {
+                      const std::vector<Field>& vertex_fields,
+                      const std::vector<Field>& face_fields) {
   std::ostringstream out;
   out << std::setprecision(9);
   out << "ply\nformat ascii 1.0\ncomment written by car_resize\nelement vertex "
       << model.points.size() << "\nproperty double x\nproperty double y\nproperty double z\n";
-  for (const auto& f : fields) out << "property float " << f.name << "\n";
-  out << "property uchar red\nproperty uchar green\nproperty uchar blue\n"
-      << "element face " << model.polygons.size() << "\nproperty list int int vertex_indices\n"
-      << "end_header\n";
+  const auto declare = [&](const std::vector<Field>& fields) {
+    for (const Field& f : fields) out << "property float " << f.name << "\n";
+    if (!fields.empty()) out << "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  };
+  declare(vertex_fields);
+  out << "element face " << model.polygons.size() << "\nproperty list int int vertex_indices\n";
+  declare(face_fields);
+  out << "end_header\n";
+  const auto values = [&](const std::vector<Field>& fields, std::size_t i) {
+    for (const Field& f : fields) out << ' ' << float((*f.values)[i]);
+    if (fields.empty()) return;
+    const Rgb c = heat_colour((*fields[0].values)[i] / fields[0].colour_max);
+    out << ' ' << int(c[0]) << ' ' << int(c[1]) << ' ' << int(c[2]);
+  };
   for (std::size_t v = 0; v < model.points.size(); ++v) {
     const Vec3& p = model.points[v];
     out << p[0] << ' ' << p[1] << ' ' << p[2];
-    for (const auto& f : fields) out << ' ' << float((*f.values)[v]);
-    const Rgb c = heat_colour(fields.empty() ? 0.0 : (*fields[0].values)[v]);
-    out << ' ' << int(c[0]) << ' ' << int(c[1]) << ' ' << int(c[2]) << '\n';
+    values(vertex_fields, v);
+    out << '\n';
   }
-  for (const auto& polygon : model.polygons) {
-    out << polygon.size();
-    for (std::size_t v : polygon) out << ' ' << v;
+  for (std::size_t f = 0; f < model.polygons.size(); ++f) {
+    out << model.polygons[f].size();
+    for (std::size_t v : model.polygons[f]) out << ' ' << v;
+    values(face_fields, f);
     out << '\n';
   }
   write_text_file(path, out.str());

@@ -51,17 +51,20 @@ struct Image;
 /// writes `image` as a PNG file atomically; throws Input_error if it cannot
 void write_png_file(const std::string& path, const Image& image);
 
-/// One named per-vertex value of a model.
-struct Vertex_field {
+/// A named value per vertex, or per face, of a model; colours span [0, colour_max].
+struct Field {
   std::string name;
   const std::vector<double>* values;
+  double colour_max = 1;
 };
 
-/// @brief writes the model as an ASCII PLY with every field as a `float`
-/// vertex property and `fields[0]` (in [0,1]) also as colours, so MeshLab
-/// and ParaView show it directly; atomically, throws Input_error if it cannot
+/// @brief writes the model as an ASCII PLY with every vertex field as a `float` vertex
+/// property and every face field as a `float` face property, the first of each kind
+/// also as heat colours (heat_colour()), so MeshLab and ParaView show them directly;
+/// atomically, throws Input_error if it cannot
 void write_fields_ply(const std::string& path, const Polygon_soup& model,
-                      const std::vector<Vertex_field>& fields);
+                      const std::vector<Field>& vertex_fields,
+                      const std::vector<Field>& face_fields = {});
 
 /// min, mean, max and the fraction above 1/2 of `values`
 Json value_statistics(const std::vector<double>& values);
