@@ -1,5 +1,6 @@
-// Resizes a mesh 1.5x along x, protecting its second and third largest
-// components (the barbell's spheres in data/barbell.off).
+// Resizes a mesh 1.5x along x with the importance given as a vertex
+// property map of the mesh: its components of 1280 triangles (the barbell's
+// spheres in data/barbell.off) matter, nothing else.
 #include <CGAL/Content_aware_resizing_3/resize.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
