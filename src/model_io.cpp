@@ -1,10 +1,10 @@
 // Copyright (c) 2026 The Content_aware_resizing_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <CGAL/Content_aware_resizing_3/model_io.h>
-
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/OFF/File_scanner_OFF.h>
 #include <CGAL/IO/polygon_soup_io.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
@@ -17,7 +17,6 @@
 #include <iomanip>
 #include <sstream>
 #include <type_traits>
-#include <unistd.h>
 
 namespace CGAL {
 namespace Content_aware_resizing_3 {
@@ -78,9 +77,9 @@ struct Ply_layout {
 };
 
 bool is_ply_type(const std::string& type) {
-  for (const char* known : {"char", "int8", "uchar", "uint8", "short", "int16", "ushort", "uint16",
-                            "int", "int32", "uint", "uint32", "float", "float32", "double",
-                            "float64"})
+  for (const char* known :
+       {"char", "int8", "uchar", "uint8", "short", "int16", "ushort", "uint16", "int", "int32",
+        "uint", "uint32", "float", "float32", "double", "float64"})
     if (type == known) return true;
   return false;
 }
@@ -121,10 +120,9 @@ std::string read_ply_header(std::istream& in, std::uintmax_t bytes, Ply_layout& 
         property.count_type = name;
         words >> property.value_type >> name;
       }
-      const bool real = !list && (property.value_type == "float" ||
-                                  property.value_type == "float32" ||
-                                  property.value_type == "double" ||
-                                  property.value_type == "float64");
+      const bool real =
+          !list && (property.value_type == "float" || property.value_type == "float32" ||
+                    property.value_type == "double" || property.value_type == "float64");
       if ((element == "vertex" || element == "vertices") &&
           (name == "x" || name == "y" || name == "z") && !real)
         return "vertex coordinate " + name + " of type " +
@@ -166,8 +164,7 @@ bool read_ply_value(std::istream& in, Ply_layout::Format format, const std::stri
   if (type == "char" || type == "int8") return read_ply_value<std::int8_t>(in, format, value);
   if (type == "uchar" || type == "uint8") return read_ply_value<std::uint8_t>(in, format, value);
   if (type == "short" || type == "int16") return read_ply_value<std::int16_t>(in, format, value);
-  if (type == "ushort" || type == "uint16")
-    return read_ply_value<std::uint16_t>(in, format, value);
+  if (type == "ushort" || type == "uint16") return read_ply_value<std::uint16_t>(in, format, value);
   if (type == "int" || type == "int32") return read_ply_value<std::int32_t>(in, format, value);
   if (type == "uint" || type == "uint32") return read_ply_value<std::uint32_t>(in, format, value);
   if (type == "float" || type == "float32") return read_ply_value<float>(in, format, value);
@@ -209,45 +206,81 @@ std::string ply_problem(const std::string& path) {
   return header.empty() ? ply_body_problem(in, bytes, layout) : header;
 }
 
+// The numbers of one ASCII OFF line as File_scanner_OFF reads them: up to a
+// '#', as doubles, up to the first that is not one.
+std::vector<double> off_numbers(const std::string& line) {
+  std::istringstream numbers(line.substr(0, line.find('#')));
+  std::vector<double> values;
+  double value = 0;
+  while (numbers >> CGAL::IO::iformat(value)) values.push_back(value);
+  return values;
+}
+
+// Whether File_scanner_OFF::scan_color() stays within the `values` of a
+// vertex or face line whose colour, if any, starts at `first`: it reads 1
+// value (a colour map index, cast to int) or 3, once any earlier line of the
+// kind had a colour (`coloured`, updated), and counts the colour's values in
+// size_t, so a line too short for what precedes the colour has one too.
+bool off_colour_fits(const std::vector<double>& values, std::size_t first, bool& coloured) {
+  const std::size_t colour = values.size() - first;  // wraps as CGAL's count does
+  coloured = coloured || colour != 0;
+  if (!coloured) return true;
+  if (colour == 1) return values[first] >= 0 && values[first] < 2147483648.0;
+  return values.size() >= first + 3;
+}
+
 // CGAL 5.5's OFF reader trusts the counts in the file: it allocates the
 // header's vertex and face counts, and each ASCII face's vertex count, before
 // reading what they count, and converts that face count and the face's
 // indices (read as doubles) to size_t unchecked (undefined behaviour for a
 // negative or huge value; a 30-byte file could ask for terabytes). As every
 // vertex, face and index takes a byte at least, counts beyond the file size
-// are refused first. The ASCII faces are found as CGAL's read_OFF() finds
-// them: after the vertices, one a line, the count first
-// (File_scanner_OFF::scan_facet()).
-bool off_counts_exceed_file(const std::string& path) {
+// are refused first. In an ASCII COFF it reads each vertex's and face's
+// colour from the line's values unchecked once one line had a colour (a line
+// without one, or too short, is read beyond its values), and texture
+// coordinates without colours from indices it never set. The lines are
+// found as CGAL's read_OFF() finds them: the vertices one a line, then the
+// faces, the count first (File_scanner_OFF::scan_vertex(), scan_facet()).
+// The problem, or empty.
+std::string off_problem(const std::string& path) {
   std::error_code ec;
   const double bytes = double(std::filesystem::file_size(path, ec));
   std::ifstream in(path, std::ios::binary);
   CGAL::File_scanner_OFF scanner(in);
-  if (!in) return false;  // CGAL refuses the header itself
-  if (double(scanner.size_of_vertices()) + double(scanner.size_of_facets()) > bytes) return true;
-  if (scanner.binary()) return false;  // counts read as int32: no conversion to check
-  for (std::size_t i = 0; i < scanner.size_of_vertices() && in.good(); ++i) {
-    double x, y, z, w;
-    scanner.scan_vertex(x, y, z, w);
-    if (scanner.has_normals()) scanner.scan_normal(x, y, z);
-    if (scanner.has_vcolors()) {
-      unsigned char r, g, b;
-      scanner.scan_color(r, g, b);
-    }
-    if (scanner.has_textures()) scanner.scan_texture(x, y);
-  }
+  if (!in) return "";  // CGAL refuses the header itself
+  const std::string too_large = "a count larger than the file";
+  if (double(scanner.size_of_vertices()) + double(scanner.size_of_facets()) > bytes)
+    return too_large;
+  if (scanner.binary()) return "";  // counts read as int32: no conversion to check
+  if (scanner.has_textures() && !scanner.has_colors())
+    return "texture coordinates without colours, which CGAL 5.5 misreads";
+  const std::size_t h = scanner.is_homogeneous() ? 1 : 0;
+  const std::size_t first_colour = 3 + h + (scanner.has_normals() ? 3 + h : 0);
+  const std::size_t texture = scanner.has_textures() ? 2 + h : 0;
+  bool coloured = false;
   std::string line;
-  for (std::size_t i = 0; i < scanner.size_of_facets() && CGAL::skip_comment_OFF(in) &&
-                          std::getline(in, line);
+  for (std::size_t i = 0;
+       i < scanner.size_of_vertices() && CGAL::skip_comment_OFF(in) && std::getline(in, line);
        ++i) {
-    std::istringstream numbers(line.substr(0, line.find('#')));
-    double count = 0, index = 0;
-    if (!(numbers >> CGAL::IO::iformat(count))) continue;
-    if (!(count >= 0 && count <= bytes)) return true;
-    for (std::size_t j = 0; j < std::size_t(count) && numbers >> CGAL::IO::iformat(index); ++j)
-      if (!(index >= 0 && index <= bytes)) return true;
+    std::vector<double> values = off_numbers(line);
+    values.resize(values.size() >= texture ? values.size() - texture : 0);  // after the colour
+    if (scanner.has_colors() && !off_colour_fits(values, first_colour, coloured))
+      return "vertex " + std::to_string(i) + " without its colour";
   }
-  return false;
+  coloured = false;
+  for (std::size_t i = 0;
+       i < scanner.size_of_facets() && CGAL::skip_comment_OFF(in) && std::getline(in, line); ++i) {
+    const std::vector<double> values = off_numbers(line);
+    if (values.empty()) continue;
+    const double count = values[0];
+    if (!(count >= 0 && count <= bytes)) return too_large;
+    for (std::size_t j = 1; j <= std::size_t(count) && j < values.size(); ++j)
+      if (!(values[j] >= 0 && values[j] <= bytes)) return too_large;
+    if (values.size() < std::size_t(count) + 1) continue;  // an index missing: CGAL stops there
+    if (scanner.has_colors() && !off_colour_fits(values, std::size_t(count) + 1, coloured))
+      return "face " + std::to_string(i) + " without its colour";
+  }
+  return "";
 }
 
 }  // namespace
@@ -261,8 +294,7 @@ Polygon_soup read_model(const std::string& path) {
   if (!is_supported_model_path(path))
     throw Input_error(path + ": unknown model format (use .off, .obj, .ply or .stl)");
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec))
-    throw Input_error(path + ": no such file");
+  if (!std::filesystem::is_regular_file(path, ec)) throw Input_error(path + ": no such file");
   {
     std::ifstream probe(path, std::ios::binary);
     if (!probe) throw Input_error(path + ": cannot be opened for reading");
@@ -271,8 +303,10 @@ Polygon_soup read_model(const std::string& path) {
     const std::string problem = ply_problem(path);
     if (!problem.empty()) throw Input_error(path + ": unreadable mesh (PLY: " + problem + ")");
   }
-  if (lower_extension(path) == ".off" && off_counts_exceed_file(path))
-    throw Input_error(path + ": unreadable mesh (a count larger than the file)");
+  if (lower_extension(path) == ".off") {
+    const std::string problem = off_problem(path);
+    if (!problem.empty()) throw Input_error(path + ": unreadable mesh (OFF: " + problem + ")");
+  }
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> polygons;
   bool ok = false;
@@ -297,12 +331,10 @@ void write_model(const std::string& path, const Polygon_soup& soup) {
   const fs::path target(path);
   const fs::path folder = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::error_code ec;
-  if (!fs::is_directory(folder, ec))
-    throw Input_error(path + ": output folder does not exist");
+  if (!fs::is_directory(folder, ec)) throw Input_error(path + ": output folder does not exist");
   // same folder, so the final rename is atomic; same extension, so CGAL picks the format
-  const fs::path temporary =
-      folder / (".tmp-" + target.stem().string() + "-" + std::to_string(::getpid()) +
-                target.extension().string());
+  const fs::path temporary = folder / (".tmp-" + target.stem().string() + "-" +
+                                       std::to_string(::getpid()) + target.extension().string());
   std::vector<Point> points;
   points.reserve(soup.points.size());
   for (const Vec3& p : soup.points) points.emplace_back(p[0], p[1], p[2]);

@@ -106,8 +106,7 @@ TEST(FuzzRegressions, PlyListCountsBeyondTheFileAreInputErrors) {
   // read as an unsigned count, an ASCII -1 is 2^32 - 1
   std::string unsigned_header = header;
   unsigned_header.replace(unsigned_header.find("list int"), 8, "list uint");
-  const std::string ascii =
-      "ply\nformat ascii 1.0\n" + unsigned_header + "0 0 0\n1 0 0\n0 1 0\n";
+  const std::string ascii = "ply\nformat ascii 1.0\n" + unsigned_header + "0 0 0\n1 0 0\n0 1 0\n";
   EXPECT_EQ(refusal(model_file("minus_one_list.ply", ascii + "-1 0 1 2\n")),
             ": unreadable mesh (PLY: a list of 4294967295 values)");
   // cut off at a count, or without an end to its header, CGAL reads values it never set
@@ -125,8 +124,7 @@ TEST(FuzzRegressions, PlyListCountsBeyondTheFileAreInputErrors) {
             ": unreadable mesh (PLY: an element without its count)");
   // the same files with the true count read
   EXPECT_EQ(CAR::read_model(model_file("good_binary.ply", binary + face(3))).polygons.size(), 1u);
-  EXPECT_EQ(CAR::read_model(model_file("good_ascii.ply", ascii + "3 0 1 2\n")).polygons.size(),
-            1u);
+  EXPECT_EQ(CAR::read_model(model_file("good_ascii.ply", ascii + "3 0 1 2\n")).polygons.size(), 1u);
 }
 
 // fuzz_model_reader: CGAL's OFF reader converted a face's vertex count of
@@ -145,9 +143,44 @@ TEST(FuzzRegressions, OffCountsBeyondTheFileAreInputErrors) {
       model_file("huge_header.off", "OFF\n2000000000 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   EXPECT_THROW(CAR::read_model(header), CAR::Input_error);
   // the same with true counts, and a comment, reads
-  const std::string good = model_file(
-      "good.off", "OFF\n# a triangle\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 # face\n");
+  const std::string good =
+      model_file("good.off", "OFF\n# a triangle\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 # face\n");
   EXPECT_EQ(CAR::read_model(good).polygons.size(), 1u);
+}
+
+// fuzz_model_reader: in an ASCII COFF, CGAL's OFF scanner reads a vertex's
+// or face's colour beyond the line's values once an earlier line had one
+// (a line without a colour, or too short: here a null vector's data)
+TEST(FuzzRegressions, OffColoursMissingFromALineAreInputErrors) {
+  const auto refusal = [](const std::string& name, const std::string& text) {
+    const std::string path = model_file(name, text);
+    try {
+      CAR::read_model(path);
+    } catch (const CAR::Input_error& e) {
+      return std::string(e.what()).substr(path.size());
+    }
+    return std::string("read");
+  };
+  EXPECT_EQ(refusal("found.off", "COFF\n9  4 0?4 0?\x9c\n.`"),
+            ": unreadable mesh (OFF: vertex 0 without its colour)");
+  const std::string vertices = "COFF\n3 1 0\n0 0 0 255 0 0\n1 0 0 0 255 0\n";
+  EXPECT_EQ(refusal("vertex_uncoloured.off", vertices + "0 1 0\n3 0 1 2\n"),
+            ": unreadable mesh (OFF: vertex 2 without its colour)");
+  EXPECT_EQ(refusal("vertex_two_values.off", vertices + "0 1 0 7 7\n3 0 1 2\n"),
+            ": unreadable mesh (OFF: vertex 2 without its colour)");
+  EXPECT_EQ(refusal("negative_index.off", vertices + "0 1 0 -4\n3 0 1 2\n"),
+            ": unreadable mesh (OFF: vertex 2 without its colour)");
+  const std::string coloured = vertices + "0 1 0 0 0 255\n";
+  EXPECT_EQ(
+      refusal("face_uncoloured.off", "COFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 9\n3 0 2 1\n"),
+      ": unreadable mesh (OFF: face 1 without its colour)");
+  EXPECT_EQ(
+      refusal("texture_only.off", "STOFF\n3 1 0\n0 0 0 0 0\n1 0 0 1 0\n0 1 0 0 1\n3 0 1 2\n"),
+      ": unreadable mesh (OFF: texture coordinates without colours, which CGAL 5.5 misreads)");
+  // colours on every line, or on none, read
+  EXPECT_EQ(refusal("coloured.off", coloured + "3 0 1 2 0.5 0.5 0.5 1\n"), "read");
+  EXPECT_EQ(refusal("indexed.off", "COFF\n3 1 0\n0 0 0 7\n1 0 0 8\n0 1 0 9\n3 0 1 2\n"), "read");
+  EXPECT_EQ(refusal("plain.off", "COFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "read");
 }
 
 // fuzz_pipeline: a model without an important vertex built CGAL's k-d tree
