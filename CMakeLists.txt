@@ -121,6 +121,17 @@ install(FILES "${CMAKE_CURRENT_BINARY_DIR}/Content_aware_resizing_3Config.cmake"
         DESTINATION ${CAR3_CMAKE_DIR})
 install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
+# --- the `doc` target: Doxygen of the public headers, the README and the
+# user guide into build/doc/html; any warning (an undocumented public
+# declaration, a broken reference) fails it
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  set(CAR3_DOC_OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/doc")
+  configure_file(doc/Doxyfile.in "${CAR3_DOC_OUTPUT}/Doxyfile" @ONLY)
+  add_custom_target(doc COMMAND ${DOXYGEN_EXECUTABLE} "${CAR3_DOC_OUTPUT}/Doxyfile"
+                    WORKING_DIRECTORY "${CAR3_DOC_OUTPUT}" COMMENT "Doxygen: doc/html" VERBATIM)
+endif()
+
 # Debian's CGAL sample models, for tests and benchmarks on real data.
 set(CAR3_CGAL_DATA_ARCHIVE "/usr/share/doc/libcgal-dev/data.tar.gz" CACHE FILEPATH
     "CGAL sample data archive (Debian package libcgal-demo)")

@@ -14,6 +14,8 @@ packages=(
   libopenblas0-serial
   libpng-dev
   libgtest-dev googletest
+  # the `doc` target and its test (every public declaration documented)
+  doxygen
 )
 # CGAL's sample models (data.tar.gz) for tests on real data; without its
 # recommended Qt5 stack, which the data does not need.

@@ -38,6 +38,12 @@ add_test(NAME cli_contract
     bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_contract.sh ${CMAKE_CURRENT_BINARY_DIR}/cli)
 set_tests_properties(cli_contract PROPERTIES TIMEOUT ${car3_cli_timeout})
 
+# the documentation builds without a warning (doc/Doxyfile.in fails on any)
+if(DOXYGEN_FOUND)
+  add_test(NAME doc_builds_without_warnings
+    COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target doc)
+endif()
+
 # cmake --install, then an outside project built against the installed tree
 add_test(NAME install_consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.sh ${CMAKE_BINARY_DIR}
