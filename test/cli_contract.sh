@@ -76,6 +76,8 @@ check "importance.ply has every vertex" grep -q "element vertex 3456" ana/import
 check "importance.ply has colours" grep -q "property uchar red" ana/importance.ply
 check "analysis pictures its symmetries" is_png ana/symmetry.png
 check "analysis pictures no resizing" test ! -e ana/resizing.png -a ! -e ana/distortion.ply
+"$CAR_RESIZE" barbell.off --analyze --report anay --report-up y --quiet
+check "report-up y" is_png anay/symmetry.png
 "$CAR_RESIZE" --help >help.txt
 check "help: exit 0" test $? -eq 0
 check "help" grep -q "usage: car_resize" help.txt
@@ -180,6 +182,7 @@ bad() {  # bad NAME INPUT ARGS...
 bad "missing file"      missing.off -o out.off --scale 1 1 1
 bad "empty mesh"        empty.off -o out.off --scale 1 1 1
 bad "garbage mesh"      junk.off -o out.off --scale 1 1 1
+bad "report-up w"       barbell.off -o out.off --scale 1 1 1 --report-up w
 bad "nan coordinate"    nan.off -o out.off --scale 1 1 1
 bad "index out of range" badindex.off -o out.off --scale 1 1 1
 bad "all degenerate"    degenerate.off -o out.off --scale 1 1 1

@@ -451,7 +451,8 @@ TEST(ReportPictures, SymmetryPanelsColourEachSideOfAMirror) {
   EXPECT_EQ(reddish(plain) + bluish(plain), 0u);
   EXPECT_LT(plain.width, one.width);
   // at most max_panels panels
-  const Image capped = CAR::cli::symmetry_picture(points, triangles, {mirror, mirror, mirror}, 2);
+  const Image capped =
+      CAR::cli::symmetry_picture(points, triangles, {mirror, mirror, mirror}, 2, 2);
   EXPECT_EQ(capped.width, CAR::cli::symmetry_picture(points, triangles, {mirror, mirror}).width);
 }
 

@@ -239,17 +239,19 @@ struct Report_files {
 // scaling by `scale` and `result` side by side, and the distortion of each.
 void write_resizing_pictures(const Report_files& files, const CAR::Polygon_soup& input,
                              const CAR::Triangulated_faces& faces,
-                             const std::vector<CAR::Vec3>& result, const CAR::Vec3& scale) {
+                             const std::vector<CAR::Vec3>& result, const CAR::Vec3& scale,
+                             int up) {
   const std::vector<CAR::Vec3> naive = CAR::naive_scaling(input.points, scale);
   const auto& triangles = faces.triangles;
   CAR::cli::write_png_file(
-      files.resizing_png, CAR::cli::resizing_picture(input.points, naive, result, triangles, scale));
+      files.resizing_png,
+      CAR::cli::resizing_picture(input.points, naive, result, triangles, scale, up));
   const auto naive_anisotropy = CAR::face_anisotropy(input.points, naive, triangles);
   const auto anisotropy = CAR::face_anisotropy(input.points, result, triangles);
   const double colour_max = CAR::cli::distortion_colour_max(naive_anisotropy);
   CAR::cli::write_png_file(files.distortion_png,
                            CAR::cli::distortion_picture(naive, result, triangles, naive_anisotropy,
-                                                        anisotropy, colour_max));
+                                                        anisotropy, colour_max, up));
   CAR::Polygon_soup resized{result, {}};
   for (const auto& t : triangles) resized.polygons.push_back({t[0], t[1], t[2]});
   CAR::cli::write_fields_ply(files.distortion_ply, resized, {},
@@ -466,10 +468,12 @@ int run(const CAR::cli::Options& o) {
     const auto fields = analysis_fields(importance);
     CAR::cli::write_fields_ply(files.importance_ply, soup, fields);
     CAR::cli::write_png_file(files.importance_png,
-                             CAR::cli::fields_picture(soup.points, faces.triangles, fields));
+                             CAR::cli::fields_picture(soup.points, faces.triangles, fields,
+                                                      o.report_up));
     CAR::cli::write_png_file(files.symmetry_png,
-                             CAR::cli::symmetry_picture(soup.points, faces.triangles, symmetries));
-    if (result) write_resizing_pictures(files, soup, faces, *result, scale);
+                             CAR::cli::symmetry_picture(soup.points, faces.triangles, symmetries,
+                                                        o.report_up));
+    if (result) write_resizing_pictures(files, soup, faces, *result, scale, o.report_up);
     report.set("timings_s", timings.set("total", seconds_since(start)));
     report.set("peak_memory_mb", peak_memory_mb());
     CAR::cli::write_text_file(files.json, report.dump() + "\n");

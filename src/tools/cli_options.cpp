@@ -269,6 +269,11 @@ Options parse_command_line(int argc, const char* const* argv) {
       validate_linear_solver(o.resizing.solver.linear_solver);
     } else if (arg == "--report") {
       o.report_dir = value(i, arg);
+    } else if (arg == "--report-up") {
+      const std::string axis = value(i, arg);
+      if (axis != "x" && axis != "y" && axis != "z")
+        throw Input_error("--report-up: expected x, y or z, got '" + axis + "'");
+      o.report_up = axis[0] - 'x';
     } else if (arg == "--threads") {
       o.threads = int(parse_integer(value(i, arg), arg, 1, 1024));
     } else if (arg == "--quiet" || arg == "-q") {
@@ -394,6 +399,8 @@ options:
                                        scaling and of the result
                        distortion.ply  the result with both as face
                                        properties, coloured by its own
+  --report-up A      the axis x, y or z that points up in the report's
+                     pictures (z; many scanned models have y up)
   --threads N        worker threads (default: all cores)
   --quiet            no progress on stderr
   -h, --help         this text

@@ -47,6 +47,7 @@ struct Region_operation {
 struct Options {
   std::vector<std::string> inputs;  ///< one model, or the parts of one scene
   std::string output, report_dir;
+  int report_up = 2;  ///< --report-up: the axis up in the report's pictures (0, 1, 2: x, y, z)
   /// `--also FILE`: meshes carried through the deformation, not resized for
   std::vector<std::string> also;
   Vec3 scale{{1, 1, 1}};

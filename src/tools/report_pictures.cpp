@@ -15,6 +15,17 @@ constexpr int panel_width = 520;
 const View camera;  // the report's one camera
 const Rgb grey{{200, 200, 200}}, orange{{240, 140, 30}}, blue{{40, 110, 220}};
 
+// `points` turned rigidly so that axis `up` points up the pictures (the
+// camera's z): y up turns about x, x up about y
+std::vector<Vec3> upright(const std::vector<Vec3>& points, int up) {
+  std::vector<Vec3> turned(points);
+  if (up == 1)
+    for (Vec3& p : turned) p = {p[0], -p[2], p[1]};
+  if (up == 0)
+    for (Vec3& p : turned) p = {-p[2], p[1], p[0]};
+  return turned;
+}
+
 Axis_box frame_of(const std::vector<const std::vector<Vec3>*>& models) {
   Axis_box frame = bounding_box(*models[0]);
   for (const auto* model : models) {
@@ -91,8 +102,9 @@ std::vector<Rgb> relation_colours(const std::vector<Vec3>& input, const Symmetry
 
 }  // namespace
 
-Image fields_picture(const std::vector<Vec3>& points, const Triangles& triangles,
-                     const std::vector<Field>& fields) {
+Image fields_picture(const std::vector<Vec3>& model, const Triangles& triangles,
+                     const std::vector<Field>& fields, int up) {
+  const std::vector<Vec3> points = upright(model, up);
   const Axis_box frame = bounding_box(points);
   const int height = fitting_height(frame, camera, panel_width);
   std::vector<Image> panels;
@@ -105,9 +117,11 @@ Image fields_picture(const std::vector<Vec3>& points, const Triangles& triangles
   return append_legend(compose_panels(panels, titles), "per-vertex value", 0, 1);
 }
 
-Image resizing_picture(const std::vector<Vec3>& input, const std::vector<Vec3>& naive,
-                       const std::vector<Vec3>& result, const Triangles& triangles,
-                       const Vec3& scale) {
+Image resizing_picture(const std::vector<Vec3>& input_model, const std::vector<Vec3>& naive_model,
+                       const std::vector<Vec3>& result_model, const Triangles& triangles,
+                       const Vec3& scale, int up) {
+  const std::vector<Vec3> input = upright(input_model, up), naive = upright(naive_model, up),
+                          result = upright(result_model, up);
   const Axis_box frame = frame_of({&input, &naive, &result});
   const int height = fitting_height(frame, camera, panel_width);
   std::vector<Image> panels;
@@ -129,9 +143,11 @@ double distortion_colour_max(const std::vector<double>& naive_anisotropy) {
   return *rank > 1e-6 ? *rank : 1.0;
 }
 
-Image distortion_picture(const std::vector<Vec3>& naive, const std::vector<Vec3>& result,
-                         const Triangles& triangles, const std::vector<double>& naive_anisotropy,
-                         const std::vector<double>& result_anisotropy, double colour_max) {
+Image distortion_picture(const std::vector<Vec3>& naive_model,
+                         const std::vector<Vec3>& result_model, const Triangles& triangles,
+                         const std::vector<double>& naive_anisotropy,
+                         const std::vector<double>& result_anisotropy, double colour_max, int up) {
+  const std::vector<Vec3> naive = upright(naive_model, up), result = upright(result_model, up);
   const Axis_box frame = frame_of({&naive, &result});
   const int height = fitting_height(frame, camera, panel_width);
   std::vector<Image> panels;
@@ -144,15 +160,17 @@ Image distortion_picture(const std::vector<Vec3>& naive, const std::vector<Vec3>
       "per-face anisotropy s1/s2 - 1", 0, colour_max);
 }
 
-Image symmetry_picture(const std::vector<Vec3>& input, const Triangles& triangles,
-                       const std::vector<Symmetry_relation>& relations, std::size_t max_panels) {
+Image symmetry_picture(const std::vector<Vec3>& model, const Triangles& triangles,
+                       const std::vector<Symmetry_relation>& relations, int up,
+                       std::size_t max_panels) {
+  const std::vector<Vec3> input = upright(model, up);  // shown; the relations act on `model`
   const Axis_box frame = bounding_box(input);
   const double size = frame.diagonal();
   const int height = fitting_height(frame, camera, panel_width);
   std::vector<Image> panels;
   std::vector<std::string> titles;
   for (std::size_t k = 0; k < relations.size() && k < max_panels; ++k) {
-    panels.push_back(render_mesh(input, triangles, relation_colours(input, relations[k], size),
+    panels.push_back(render_mesh(input, triangles, relation_colours(model, relations[k], size),
                                  Colour_binding::per_vertex, frame, camera, panel_width, height));
     titles.push_back(relation_title(relations[k], size));
   }

@@ -24,15 +24,17 @@ namespace cli {
 
 using Triangles = std::vector<std::array<std::size_t, 3>>;
 
+// Each picture shows its models with axis `up` (0, 1, 2: x, y, z) pointing up.
+
 /// the model coloured by each per-vertex field (values in [0, 1]), side by side, one legend
 Image fields_picture(const std::vector<Vec3>& points, const Triangles& triangles,
-                     const std::vector<Field>& fields);
+                     const std::vector<Field>& fields, int up = 2);
 
 /// the input, its naive scaling by `scale` and the result side by side, plain, framed
 /// together so that sizes compare
 Image resizing_picture(const std::vector<Vec3>& input, const std::vector<Vec3>& naive,
                        const std::vector<Vec3>& result, const Triangles& triangles,
-                       const Vec3& scale);
+                       const Vec3& scale, int up = 2);
 
 /// the top of the distortion colour scale: the 98th percentile of the naive
 /// scaling's per-face anisotropy, so that the naive panel spans the colours and
@@ -43,7 +45,8 @@ double distortion_colour_max(const std::vector<double>& naive_anisotropy);
 /// 0 for a shape kept, up to `colour_max` and beyond), on one scale, one legend
 Image distortion_picture(const std::vector<Vec3>& naive, const std::vector<Vec3>& result,
                          const Triangles& triangles, const std::vector<double>& naive_anisotropy,
-                         const std::vector<double>& result_anisotropy, double colour_max);
+                         const std::vector<double>& result_anisotropy, double colour_max,
+                         int up = 2);
 
 /// a panel per relation (at most `max_panels`), on the input: the vertices it relates
 /// orange on one side and blue on the other (of a reflection's plane; of the plane
@@ -51,7 +54,8 @@ Image distortion_picture(const std::vector<Vec3>& naive, const std::vector<Vec3>
 /// the rest grey, under a key. A model without relations gives one plain panel that
 /// says so.
 Image symmetry_picture(const std::vector<Vec3>& input, const Triangles& triangles,
-                       const std::vector<Symmetry_relation>& relations, std::size_t max_panels = 4);
+                       const std::vector<Symmetry_relation>& relations, int up = 2,
+                       std::size_t max_panels = 4);
 
 }  // namespace cli
 }  // namespace Content_aware_resizing_3
