@@ -84,10 +84,11 @@ bool is_ply_type(const std::string& type) {
   return false;
 }
 
-// CGAL 5.5's PLY reader fails on three malformed headers, refused here: a
+// CGAL 5.5's PLY reader fails on four malformed headers, refused here: a
 // `property` line before any `element` (added to the back() of the empty
 // element list), a vertex coordinate x, y or z that is not a float or a
-// double (read as one through a null pointer), and an element counting more
+// double, or a halfedge's source or target that is not a uint (each read as
+// one through a null pointer), and an element counting more
 // items than the file has bytes (an element without properties is counted
 // through, for ever); also a header without its end. Reads the header from
 // `in` into `layout`, leaving `in` at the body; the problem, or empty.
@@ -123,10 +124,13 @@ std::string read_ply_header(std::istream& in, std::uintmax_t bytes, Ply_layout& 
       const bool real =
           !list && (property.value_type == "float" || property.value_type == "float32" ||
                     property.value_type == "double" || property.value_type == "float64");
+      const std::string type = list ? std::string("list") : property.value_type;
       if ((element == "vertex" || element == "vertices") &&
           (name == "x" || name == "y" || name == "z") && !real)
-        return "vertex coordinate " + name + " of type " +
-               (list ? std::string("list") : property.value_type);
+        return "vertex coordinate " + name + " of type " + type;
+      if (element == "halfedge" && (name == "source" || name == "target") &&
+          type != "uint" && type != "uint32")
+        return "halfedge " + name + " of type " + type;
       if (is_ply_type(property.value_type) && (!list || is_ply_type(property.count_type)))
         layout.elements.back().properties.push_back(property);
     }

@@ -53,7 +53,8 @@ TEST(FuzzRegressions, PlyPropertyBeforeAnyElementIsAnInputError) {
 }
 
 // fuzz_model_reader: a vertex coordinate of another type than float or
-// double (here a list) was read as a float through a null pointer
+// double (here a list), or a halfedge's source not a uint, was read as one
+// through a null pointer
 TEST(FuzzRegressions, PlyVertexCoordinateOfAnotherTypeIsAnInputError) {
   const std::string path = model_file(
       "list_coordinate.ply",
@@ -61,6 +62,14 @@ TEST(FuzzRegressions, PlyVertexCoordinateOfAnotherTypeIsAnInputError) {
       "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
       "0 1 0 0\n1 1 0 0\n0 1 1 0\n3 0 1 2\n");
   EXPECT_THROW(CAR::read_model(path), CAR::Input_error);
+  // the same for a halfedge's source or target, read as a uint
+  const std::string halfedge = model_file(
+      "float_halfedge.ply",
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+      "element halfedge 1\nproperty float source\nproperty uint target\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0 1\n");
+  EXPECT_THROW(CAR::read_model(halfedge), CAR::Input_error);
 }
 
 // fuzz_model_reader: an element without properties of 10^15 items kept
