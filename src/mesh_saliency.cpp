@@ -1,8 +1,9 @@
 // Copyright (c) 2026 The Content_aware_resizing_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <CGAL/Content_aware_resizing_3/internal/index_point_map.h>
-#include <CGAL/Content_aware_resizing_3/internal/used_vertices.h>
+#include <CGAL/Content_aware_resizing_3/internal/parallel_progress.h>
 #include <CGAL/Content_aware_resizing_3/internal/point_grid.h>
+#include <CGAL/Content_aware_resizing_3/internal/used_vertices.h>
 #include <CGAL/Content_aware_resizing_3/mesh_saliency.h>
 #include <CGAL/Content_aware_resizing_3/surface_geometry.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
@@ -180,7 +181,7 @@ bool fit_local_quadric(const Sites& sites, const Surface_geometry& geometry, std
 // once, so `f` may write to per-vertex slots)
 template <typename F>
 void for_each_local_quadric(const Sites& sites, const Surface_geometry& geometry, int neighbors,
-                            F&& f) {
+                            F&& f, const Progress& progress = {}) {
   // only sites with a normal can be fitted to, so only they are searched
   std::vector<Point_3> tree_points;
   std::vector<std::size_t> tree_sites;
@@ -198,36 +199,39 @@ void for_each_local_quadric(const Sites& sites, const Surface_geometry& geometry
                 Knn_traits(point_map));
   tree.build();  // before the threads query it
   const Knn_distance distance(point_map);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, tree_sites.size()),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      std::vector<std::size_t> found_sites;
-                      std::vector<Fit_sample> samples;
-                      Local_quadric quadric;
-                      for (std::size_t i = range.begin(); i != range.end(); ++i) {
-                        // one more than wanted: the site finds itself; the fit needs no order
-                        const Knn_search search(tree, tree_points[i], unsigned(neighbors) + 1, 0,
-                                                true, distance, false);
-                        found_sites.clear();
-                        for (const auto& found : search)
-                          found_sites.push_back(tree_sites[found.first]);
-                        const std::size_t s = tree_sites[i];
-                        for (std::size_t k = sites.start[s]; k < sites.start[s + 1]; ++k) {
-                          const std::size_t v = sites.member[k];
-                          if (!is_zero(geometry.vertex_normals[v]) &&
-                              fit_local_quadric(sites, geometry, s, v, found_sites, samples,
-                                                quadric))
-                            f(v, quadric);
-                        }
-                      }
-                    });
+  internal::parallel_for_reporting(
+      tree_sites.size(), progress, "saliency: curvature",
+      [&](const tbb::blocked_range<std::size_t>& range) {
+        std::vector<std::size_t> found_sites;
+        std::vector<Fit_sample> samples;
+        Local_quadric quadric;
+        for (std::size_t i = range.begin(); i != range.end(); ++i) {
+          // one more than wanted: the site finds itself; the fit needs no order
+          const Knn_search search(tree, tree_points[i], unsigned(neighbors) + 1, 0, true, distance,
+                                  false);
+          found_sites.clear();
+          for (const auto& found : search) found_sites.push_back(tree_sites[found.first]);
+          const std::size_t s = tree_sites[i];
+          for (std::size_t k = sites.start[s]; k < sites.start[s + 1]; ++k) {
+            const std::size_t v = sites.member[k];
+            if (!is_zero(geometry.vertex_normals[v]) &&
+                fit_local_quadric(sites, geometry, s, v, found_sites, samples, quadric))
+              f(v, quadric);
+          }
+        }
+      });
 }
 
 std::vector<double> site_curvature(const Sites& sites, const Surface_geometry& geometry,
-                                   std::size_t n_points, int neighbors) {
+                                   std::size_t n_points, int neighbors,
+                                   const Progress& progress = {}) {
   std::vector<double> curvature(n_points, 0.0);
-  for_each_local_quadric(sites, geometry, neighbors, [&](std::size_t v, const Local_quadric& q) {
-    curvature[v] = std::abs(q.a + q.c) / (2 * q.h);
-  });
+  for_each_local_quadric(
+      sites, geometry, neighbors,
+      [&](std::size_t v, const Local_quadric& q) {
+        curvature[v] = std::abs(q.a + q.c) / (2 * q.h);
+      },
+      progress);
   return curvature;
 }
 
@@ -284,26 +288,27 @@ Principal_curvatures principal_curvatures(const std::vector<Vec3>& points,
   result.direction1.assign(n, Vec3{0, 0, 0});
   result.direction2.assign(n, Vec3{0, 0, 0});
   result.normal.assign(n, Vec3{0, 0, 0});
-  for_each_local_quadric(
-      make_sites(points, used), surface_geometry(points, triangles), neighbors,
-      [&](std::size_t v, const Local_quadric& q) {
-        // eigen-decomposition of the Hessian [[a, b], [b, c]]; the surface
-        // bends away from n where it is negative, hence the minus sign
-        const double half_trace = 0.5 * (q.a + q.c), half_gap = 0.5 * (q.a - q.c);
-        const double radius = std::hypot(half_gap, q.b);
-        const double low = half_trace - radius, high = half_trace + radius;
-        // direction of the eigenvalue `high` in (t1, t2): angle phi with tan 2 phi = 2b / (a - c)
-        const double phi = 0.5 * std::atan2(q.b, half_gap);
-        const Vec3 along_high{std::cos(phi) * q.t1[0] + std::sin(phi) * q.t2[0],
-                              std::cos(phi) * q.t1[1] + std::sin(phi) * q.t2[1],
-                              std::cos(phi) * q.t1[2] + std::sin(phi) * q.t2[2]};
-        const bool high_first = std::abs(high) >= std::abs(low);
-        result.k1[v] = -(high_first ? high : low) / q.h;
-        result.k2[v] = -(high_first ? low : high) / q.h;
-        result.direction1[v] = high_first ? along_high : cross(q.n, along_high);
-        result.direction2[v] = cross(q.n, result.direction1[v]);
-        result.normal[v] = q.n;
-      });
+  for_each_local_quadric(make_sites(points, used), surface_geometry(points, triangles), neighbors,
+                         [&](std::size_t v, const Local_quadric& q) {
+                           // eigen-decomposition of the Hessian [[a, b], [b, c]]; the surface
+                           // bends away from n where it is negative, hence the minus sign
+                           const double half_trace = 0.5 * (q.a + q.c),
+                                        half_gap = 0.5 * (q.a - q.c);
+                           const double radius = std::hypot(half_gap, q.b);
+                           const double low = half_trace - radius, high = half_trace + radius;
+                           // direction of the eigenvalue `high` in (t1, t2): angle phi with tan 2
+                           // phi = 2b / (a - c)
+                           const double phi = 0.5 * std::atan2(q.b, half_gap);
+                           const Vec3 along_high{std::cos(phi) * q.t1[0] + std::sin(phi) * q.t2[0],
+                                                 std::cos(phi) * q.t1[1] + std::sin(phi) * q.t2[1],
+                                                 std::cos(phi) * q.t1[2] + std::sin(phi) * q.t2[2]};
+                           const bool high_first = std::abs(high) >= std::abs(low);
+                           result.k1[v] = -(high_first ? high : low) / q.h;
+                           result.k2[v] = -(high_first ? low : high) / q.h;
+                           result.direction1[v] = high_first ? along_high : cross(q.n, along_high);
+                           result.direction2[v] = cross(q.n, result.direction1[v]);
+                           result.normal[v] = q.n;
+                         });
   return result;
 }
 
@@ -324,7 +329,8 @@ Mesh_saliency mesh_saliency(const std::vector<Vec3>& points,
   const Surface_geometry geometry = surface_geometry(points, triangles);
   const Sites sites = make_sites(points, used);
   Mesh_saliency result;
-  result.curvature = site_curvature(sites, geometry, points.size(), options.curvature_neighbors);
+  result.curvature =
+      site_curvature(sites, geometry, points.size(), options.curvature_neighbors, options.progress);
   result.saliency.assign(points.size(), 0.0);
   if (!(geometry.total_area > 0)) return result;
 
@@ -379,8 +385,8 @@ Mesh_saliency mesh_saliency(const std::vector<Vec3>& points,
     while (shell_below[b] + 1 < m && b / shell_bins_scale > cutoff2[shell_below[b]])
       ++shell_below[b];
   std::vector<double> blurred(n * m, 0.0);  // G at site grid.id[s], sigmas[j]: s * m + j
-  tbb::parallel_for(
-      tbb::blocked_range<std::size_t>(0, n), [&](const tbb::blocked_range<std::size_t>& range) {
+  internal::parallel_for_reporting(
+      n, options.progress, "saliency: scales", [&](const tbb::blocked_range<std::size_t>& range) {
         std::vector<std::size_t> slots, shell, shell_end(m);
         std::vector<double> d2, sorted_d2, sorted_area, sorted_area_h;
         for (std::size_t s = range.begin(); s != range.end(); ++s) {

@@ -329,3 +329,28 @@ TEST(MeshSaliency, BadInputIsRejected) {
   rejects([](CAR::Saliency_options& o) { o.curvature_neighbors = 2; });
   rejects([](CAR::Saliency_options& o) { o.noise_floor = -1; });
 }
+
+// A progress callback sees each stage rise to 1, and the slices it reports
+// between change nothing: the same saliency bit for bit.
+TEST(MeshSaliency, ProgressReportsEachStageToTheEndAndChangesNothing) {
+  const CAR::Polygon_soup box = CAR::make_box({{0, 0, 0}, {1, 1, 0.2}}, 0.02);
+  const CAR::Mesh_saliency plain = CAR::mesh_saliency(box.points, triangles_of(box));
+  CAR::Saliency_options options;
+  std::vector<std::pair<std::string, double>> told;
+  options.progress = [&](const std::string& stage, double fraction) {
+    told.emplace_back(stage, fraction);
+  };
+  const CAR::Mesh_saliency reported = CAR::mesh_saliency(box.points, triangles_of(box), options);
+  EXPECT_EQ(reported.saliency, plain.saliency);
+  EXPECT_EQ(reported.curvature, plain.curvature);
+  std::vector<std::string> stages;
+  for (std::size_t i = 0; i < told.size(); ++i) {
+    if (stages.empty() || stages.back() != told[i].first) {
+      stages.push_back(told[i].first);
+    } else {
+      EXPECT_GE(told[i].second, told[i - 1].second);
+    }
+    if (i + 1 == told.size() || told[i + 1].first != told[i].first) EXPECT_EQ(told[i].second, 1);
+  }
+  EXPECT_EQ(stages, (std::vector<std::string>{"saliency: curvature", "saliency: scales"}));
+}

@@ -26,6 +26,7 @@
 #include <optional>
 
 #include "cli_options.h"
+#include "progress.h"
 #include "report.h"
 #include "report_pictures.h"
 
@@ -378,9 +379,14 @@ struct Step_record {
 
 int run(const CAR::cli::Options& o) {
   const auto start = Clock::now();
-  auto log = [&](const std::string& stage) {
-    if (!o.quiet) std::cerr << "car_resize: " << stage << " (" << seconds_since(start) << " s)\n";
+  CAR::cli::Progress_printer printer(std::cerr, ::isatty(STDERR_FILENO) == 1, o.quiet);
+  auto log = [&](const std::string& stage) { printer.stage(stage); };
+  const CAR::Progress progress = [&](const std::string& stage, double fraction) {
+    printer.progress(stage, fraction);
   };
+  CAR::Importance_options importance_options = o.importance;
+  importance_options.saliency.progress = progress;
+  importance_options.vulnerability.progress = progress;
   std::unique_ptr<tbb::global_control> threads;
   if (o.threads > 0)
     threads = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
@@ -428,7 +434,7 @@ int run(const CAR::cli::Options& o) {
   const std::optional<CAR::Vec3> analysis_scale =
       o.have_scale ? std::optional<CAR::Vec3>(o.scale) : std::nullopt;
   const CAR::Model_importance importance = CAR::compute_model_importance(
-      soup.points, faces.triangles, analysis_scale, user, o.importance);
+      soup.points, faces.triangles, analysis_scale, user, importance_options);
   if (o.detect_symmetry) log("detecting symmetry");
   t0 = Clock::now();
   const auto symmetries =
@@ -519,7 +525,7 @@ int run(const CAR::cli::Options& o) {
     if (k > 0) {
       log("step " + std::to_string(k + 1) + " of " + std::to_string(scales.size()));
       const auto step_importance = CAR::compute_model_importance(
-          points, faces.triangles, scales[k], user, o.importance);
+          points, faces.triangles, scales[k], user, importance_options);
       resizer = resizer.continued(steps.back().result, step_importance.importance,
                                   step_targets(o, k, target_regions));
     }

@@ -38,6 +38,8 @@ struct Saliency_options {
   /// leaves a factor of 40 on either side; it keeps a sphere's saliency
   /// below 0.09. Real models are far above it (CGAL's bunny00: 1.5 to 3.4).
   double noise_floor = 0.3;
+  /// told the progress of the curvature fit and of the scales' averages
+  Progress progress;
 };
 
 /// \ingroup PkgContentAwareResizing3Ref

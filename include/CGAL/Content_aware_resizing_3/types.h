@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -17,6 +18,12 @@ namespace CGAL {
 namespace Content_aware_resizing_3 {
 
 using Vec3 = std::array<double, 3>;
+
+/// \ingroup PkgContentAwareResizing3Ref
+/// Told how far a long stage is: its name and the fraction done, in [0, 1],
+/// from the thread that called the stage, a few dozen times per stage.
+/// Empty: nothing is told.
+using Progress = std::function<void(const std::string& stage, double fraction)>;
 
 /// \ingroup PkgContentAwareResizing3Ref
 /// An axis-aligned box.
