@@ -15,13 +15,17 @@
 namespace CGAL {
 namespace Content_aware_resizing_3 {
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// Points on the model carrying importance: its vertices, then points on
 /// its large faces so that no tetrahedron a face crosses is missed.
 struct Importance_samples {
-  std::vector<Vec3> points;
+  std::vector<Vec3> points;  ///< the model's vertices, in order, then the face samples
+  /// the importance of each of `points`: the vertex's, or on a face the
+  /// linear interpolation of its vertices'
   std::vector<double> importance;
 };
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// the model's vertices (first, in order) plus, on every triangle longer than
 /// `spacing`, samples about `spacing` apart (`for_each_triangle_sample()`)
 /// with importance interpolated linearly

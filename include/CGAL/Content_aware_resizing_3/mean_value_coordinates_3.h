@@ -59,8 +59,8 @@ namespace Content_aware_resizing_3 {
 /// reversing every triangle reverses every unnormalised weight, and
 /// normalising cancels it).
 ///
-/// Cost: O(#triangles + #vertices) per call, about 0.12 microseconds per
-/// triangle; nothing is precomputed, and calls are thread-safe.
+/// Cost: O(`triangles.size() + vertices.size()`) per call, about 0.12
+/// microseconds per triangle; nothing is precomputed, and calls are thread-safe.
 ///
 /// @pre every index in `triangles` is `< vertices.size()`; the triangles form
 ///      a closed (watertight), consistently oriented surface, possibly
@@ -77,10 +77,10 @@ void mean_value_coordinates_3(const std::vector<Vec3>& vertices,
 /// The mean value coordinates are `weights[i] / returned sum`. This is the
 /// variant for a small closed surface indexed into a large vertex array, for
 /// example the link of a vertex of a tetrahedral mesh (the faces opposite it
-/// in its incident tetrahedra): its cost is O(#triangles), independent of
-/// `vertices.size()`, and `weights` can be a scratch array of size
-/// `vertices.size()` reused from call to call. Entries of vertices not
-/// referred to by `triangles` are left untouched.
+/// in its incident tetrahedra): its cost is O(`triangles.size()`),
+/// independent of `vertices.size()`, and `weights` can be a scratch array
+/// of size `vertices.size()` reused from call to call. Entries of vertices
+/// not referred to by `triangles` are left untouched.
 ///
 /// The weights are those of the outward orientation (counterclockwise seen
 /// from outside) whatever the input's orientation, found from the sign of

@@ -144,6 +144,7 @@ std::vector<std::array<std::size_t, 3>> outward_closed_triangles(
 /// constant instead, found with `winding_numbers()`).
 class Mean_value_interpolator {
  public:
+  /// the vertex indices of a triangle, into the constructor's `vertices`
   using Triangle = std::array<std::size_t, 3>;
 
   /// far-field criterion `node radius < theta * distance` used by default
@@ -176,7 +177,7 @@ class Mean_value_interpolator {
   /// `values[k]` at every point of `points`, computed in parallel:
   /// `result[k][i]` is array `k` at `points[i]`.
   ///
-  /// Each call first sums every array over the hierarchy, O(n * #arrays)
+  /// Each call first sums every array over the hierarchy, O(n) per array
   /// (about 10 ms for one array on the bunny): pass all the arrays and all
   /// the points of a batch together rather than one point at a time.
   ///

@@ -85,10 +85,16 @@ struct Principal_curvatures {
   /// `normal`: positive where the surface bends away from it (a sphere with
   /// outward normals of radius `r` has `k1 = k2 = 1 / r`)
   std::vector<double> k1, k2;
+  /// \var k2
+  /// the principal curvature of smaller magnitude, signed as `k1` is
+
   /// unit tangent directions of `k1` and `k2`, `direction2 = normal x
   /// direction1`; the sign of `direction1` is arbitrary, and at umbilic
   /// points (`k1 = k2`) so is its orientation in the tangent plane
   std::vector<Vec3> direction1, direction2;
+  /// \var direction2
+  /// the unit tangent direction of `k2`, `normal x direction1`
+
   /// the unit normal of the fit (the vertex's, see `mean_curvature()`)
   std::vector<Vec3> normal;
 };

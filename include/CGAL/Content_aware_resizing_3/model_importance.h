@@ -27,7 +27,9 @@ enum class Importance_source {
 };
 
 /// \ingroup PkgContentAwareResizing3Ref
+/// Parameters of `compute_model_importance()`.
 struct Importance_options {
+  /// which measures make up the importance (default: saliency and vulnerability)
   Importance_source source = Importance_source::automatic;
   /// weights of saliency and vulnerability in the automatic combination
   /// (the paper's `ws`, `wv`); only their ratio matters. Chosen by the sweep
@@ -35,18 +37,20 @@ struct Importance_options {
   /// and junctions, which stiffens what should stretch, so a small weight
   /// protected the scenes' important parts best short of none
   double saliency_weight = 0.1;
-  double vulnerability_weight = 0.9;
-  Saliency_options saliency;
+  double vulnerability_weight = 0.9;  ///< the paper's `wv`, see `saliency_weight`
+  Saliency_options saliency;          ///< parameters of `mesh_saliency()`
+  /// parameters of `stretch_vulnerability()` and `vulnerability()`
   Vulnerability_options vulnerability;
 };
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// The measures behind an importance map, one value per vertex each.
 struct Model_importance {
   std::vector<double> saliency;       ///< empty unless computed
   std::vector<double> vulnerability;  ///< empty unless computed
   std::vector<double> importance;     ///< the combination, in [0,1]
-  double saliency_seconds = 0;
-  double vulnerability_seconds = 0;
+  double saliency_seconds = 0;        ///< wall-clock seconds `saliency` took, 0 if not computed
+  double vulnerability_seconds = 0;  ///< wall-clock seconds `vulnerability` took, 0 if not computed
 };
 
 /// \ingroup PkgContentAwareResizing3Ref
@@ -59,8 +63,10 @@ struct Model_importance {
 /// regions take precedence: `max(importance, user_importance)`, so a marked
 /// region is fully important whatever the geometry says.
 ///
-/// @pre `user_importance` is empty or holds one value in [0,1] per point;
-///      the weights are non-negative and not both 0.
+/// @pre `user_importance` is empty or holds one value in [0,1] per point
+///      (throws `std::invalid_argument` if it holds another number of
+///      values); the weights are finite, non-negative and not both 0 (throws
+///      `Input_error` otherwise).
 Model_importance compute_model_importance(const std::vector<Vec3>& points,
                                           const std::vector<std::array<std::size_t, 3>>& triangles,
                                           const std::optional<Vec3>& scale,

@@ -14,20 +14,24 @@
 namespace CGAL {
 namespace Content_aware_resizing_3 {
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// true for the extensions read and written: .off .obj .ply .stl (any case)
 bool is_supported_model_path(const std::string& path);
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// reads an OFF, OBJ, PLY or STL file and validates it: at least one polygon,
 /// every index in range, every coordinate finite, some polygon of non-zero
 /// area. Throws `Input_error` with a one-line message naming file and problem.
 Polygon_soup read_model(const std::string& path);
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// writes `soup` in the format of the path's extension, atomically: a
 /// temporary file beside the target is renamed over it only once complete,
 /// so a failure never leaves a partial file. Throws `Input_error` if the
 /// path is unwritable or its extension unknown.
 void write_model(const std::string& path, const Polygon_soup& soup);
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// the last step of an atomic write: renames `temporary` (written beside
 /// `path`) over `path` if `written`, and otherwise, or if the rename fails,
 /// removes it and throws `Input_error`

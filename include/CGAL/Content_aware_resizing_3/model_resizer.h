@@ -25,7 +25,9 @@ namespace Content_aware_resizing_3 {
 /// Everything that decides a resizing, besides the model, its importance and
 /// the target. Lengths are fractions of the model's bounding-box diagonal.
 struct Resizing_options {
+  /// how the protective mesh is built (a change rebuilds everything)
   Protective_mesh_options protective_mesh;
+  /// the solver's energy, schedule and linear back end
   Solver_options solver;
   /// content weight of fully important regions over unimportant ones
   double contrast = 1000;
@@ -81,6 +83,7 @@ struct Resizing_options {
   std::function<void(const std::string&)> log;
 };
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// What one resizing produced.
 struct Resizing_result {
   std::vector<Vec3> points;   ///< new position of every model point
@@ -91,8 +94,10 @@ struct Resizing_result {
   /// retries them as it does inverted tetrahedra
   std::size_t flipped_faces = 0;
   int solves = 0;             ///< solves made (extent correction and retries)
+  /// the attempt that gave the result: 0 for the first, at most `Resizing_options::retries`
   int retries_used = 0;
   double contrast = 0;  ///< the contrast of the attempt that gave the result
+  /// wall-clock seconds of carrying the model's points into the result's deformed mesh
   double interpolate_seconds = 0;
 };
 
@@ -111,8 +116,12 @@ struct Resizing_result {
 /// region and the pull alone moves it.
 struct Region_target {
   std::vector<std::size_t> points;  ///< model point indices (no point in two regions)
-  double scale = 1;
+  double scale = 1;                 ///< uniform scale factor of the region (finite, > 0)
+  /// rotation of the region about its centroid, row-major (a proper rotation;
+  /// default: the identity)
   Mat3 rotation{{{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}}};
+  /// offset of the region's centroid from where naive scaling puts it, in
+  /// the resized model's coordinates (default: none)
   Vec3 translation{{0, 0, 0}};
   /// the paper's lambda1: the pull of the whole region, as strong at 1 as
   /// fully important content filling the box (`Region_constraint::weight`
@@ -120,6 +129,7 @@ struct Region_target {
   double weight = 1;
 };
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// What a change to a resizer cost.
 enum class Update_cost {
   re_solve,  ///< nothing rebuilt: the next `resize()` only back-substitutes
@@ -127,6 +137,7 @@ enum class Update_cost {
   rebuild    ///< the protective mesh and everything after it were built again
 };
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// How a resizer keeps a symmetry relation.
 enum class Symmetry_use {
   term,           ///< by the symmetry term's rows
@@ -134,8 +145,22 @@ enum class Symmetry_use {
   left_out        ///< not at all: no pairs, weight 0, or it mixes the axes with fewer than 3 solves
 };
 
-/// Time spent building a resizer.
+/// \ingroup PkgContentAwareResizing3Ref
+/// Wall-clock seconds spent building a resizer, per stage; a stage that a
+/// setter runs again is timed again, and one not run is 0 (a `continued()`
+/// resizer neither meshes nor embeds).
 struct Preparation_timings {
+  /// \var tetmesh
+  /// the protective mesh (`make_protective_mesh()`)
+
+  /// \var embed
+  /// the tetrahedron adjacency and the embedding of the model's samples
+
+  /// \var transfer
+  /// the importance transfer to the protective mesh
+
+  /// \var factor
+  /// the factorisation (`Resizing_solver::factor_seconds()`)
   double tetmesh = 0, embed = 0, transfer = 0, factor = 0;
 };
 
@@ -161,12 +186,21 @@ class Model_resizer {
   /// `points` and `triangles` describe the model (any soup); `importance`
   /// holds a value in [0,1] per point; `region_targets` as
   /// `set_region_targets()` takes them, without a second factorisation.
+  /// Throws `Input_error` for a model without points or extent, importance
+  /// outside [0,1], or invalid options or region targets
+  /// (`std::invalid_argument` if `importance` does not hold one value per
+  /// point), and `Resizing_failure` if the protective mesh does not fill its
+  /// box or the system cannot be factorised.
   Model_resizer(const std::vector<Vec3>& points,
                 const std::vector<std::array<std::size_t, 3>>& triangles,
                 const std::vector<double>& importance, Resizing_options options = {},
                 std::vector<Region_target> region_targets = {});
   ~Model_resizer();
+  /// takes over the state of the moved-from resizer, which may then only be
+  /// destroyed or assigned to
   Model_resizer(Model_resizer&&) noexcept;
+  /// takes over the state of the moved-from resizer, which may then only be
+  /// destroyed or assigned to
   Model_resizer& operator=(Model_resizer&&) noexcept;
 
   /// the model scaled by `scale` per axis, content-aware; throws
@@ -183,10 +217,13 @@ class Model_resizer {
   Update_cost set_importance(std::vector<double> importance);
   /// replaces the options, rebuilding only what they change
   Update_cost set_options(Resizing_options options);
+  /// the options in use: the constructor's or the last `set_options()`'s (a
+  /// `continued()` resizer's: its origin's, with the carried relations)
   const Resizing_options& options() const;
   /// the solver options in use: the options', with rotation-aware
   /// iterations (at least 2) while a region target turns its region
   Solver_options solver_options() const;
+  /// the region targets in use (empty: none)
   const std::vector<Region_target>& region_targets() const;
   /// a resizer of `result`'s model, for resizing it again (the paper's
   /// repeated resizing, its Fig. 13): the protective mesh as `result`
@@ -202,10 +239,14 @@ class Model_resizer {
   /// moved as the space is; throws `Input_error` for a point outside the box
   std::vector<Vec3> carry(const std::vector<Vec3>& points, const Resizing_result& result) const;
 
+  /// the protective mesh at rest (that of a `continued()` resizer is the
+  /// previous result's deformed mesh)
   const Protective_mesh& protective_mesh() const;
+  /// the model's points located in `protective_mesh()`, in point order
   const Embedding& embedding() const;
   /// importance of the protective mesh's vertices
   const std::vector<double>& mesh_importance() const;
+  /// the time each stage of building the resizer took
   const Preparation_timings& timings() const;
   /// the model's bounding box (the target box is its scaled copy)
   const Axis_box& model_box() const;
@@ -221,11 +262,13 @@ class Model_resizer {
   std::unique_ptr<Impl> m_impl;
 };
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// where `target` sends its region of the model `points` (whose bounding
 /// box is `model_box`) resized by `scale`
 Region_motion region_motion(const Region_target& target, const std::vector<Vec3>& points,
                             const Axis_box& model_box, const Vec3& scale);
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// checks a target scale: three finite factors in (0, 1000]; throws `Input_error`
 void validate_scale(const Vec3& scale);
 

@@ -42,8 +42,8 @@ struct Protective_mesh_options {
 /// A tetrahedral mesh of an axis-aligned box. Vertices on a box face have that
 /// face's coordinate exactly.
 struct Protective_mesh {
-  Axis_box box;
-  std::vector<Vec3> points;
+  Axis_box box;              ///< the box the tetrahedra fill
+  std::vector<Vec3> points;  ///< the vertex positions
   /// vertex indices of each tetrahedron, positively oriented
   std::vector<std::array<std::size_t, 4>> tets;
   /// per vertex: bit 2a set if on the min face of axis a, bit 2a+1 if on the max face
@@ -54,7 +54,9 @@ struct Protective_mesh {
   /// the reflection of every vertex; empty for the other axes
   std::array<std::vector<std::size_t>, 3> mirror_vertex;
 
+  /// whether vertex `v` lies on the box face `x_axis = box.min[axis]` (`axis` 0, 1 or 2)
   bool on_min_face(std::size_t v, int axis) const { return box_faces[v] >> (2 * axis) & 1; }
+  /// whether vertex `v` lies on the box face `x_axis = box.max[axis]` (`axis` 0, 1 or 2)
   bool on_max_face(std::size_t v, int axis) const { return box_faces[v] >> (2 * axis + 1) & 1; }
 };
 
@@ -66,18 +68,23 @@ struct Protective_mesh {
 /// `model_diagonal` is the length that `options` are relative to. `samples`
 /// are points on the model (its vertices and points on its faces);
 /// `sample_importance` holds a value in [0,1] for each.
-/// Throws `Resizing_failure` if the mesh does not fill the box.
+/// Throws `Input_error` if `options.refinement < 1` or
+/// `options.target_tets < 100`, and `Resizing_failure` if the mesh does not
+/// fill the box.
 Protective_mesh make_protective_mesh(const Axis_box& box, double model_diagonal,
                                      const std::vector<Vec3>& samples,
                                      const std::vector<double>& sample_importance,
                                      const Protective_mesh_options& options);
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// signed volume of tetrahedron (a, b, c, d): positive if d sees (a, b, c) counter-clockwise
 double signed_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// smallest dihedral angle of a tetrahedron, in degrees
 double min_dihedral_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// smallest dihedral angle over the tetrahedra of `mesh`, in degrees (180 if none)
 double min_dihedral_angle_deg(const Protective_mesh& mesh);
 

@@ -17,46 +17,58 @@
 namespace CGAL {
 namespace Content_aware_resizing_3 {
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// the naive non-uniform scaling diag(scale) about the centre of `points`' bounding box
 std::vector<Vec3> naive_scaling(const std::vector<Vec3>& points, const Vec3& scale);
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// per triangle, s1/s2 - 1 of the linear map from the triangle's plane before
-/// to its plane after (0 for a similarity); 0 for triangles of zero area
+/// to its plane after (0 for a similarity, infinite for a map that collapses
+/// the triangle onto a segment or a point); 0 for triangles of zero area
 std::vector<double> face_anisotropy(const std::vector<Vec3>& before,
                                     const std::vector<Vec3>& after,
                                     const std::vector<std::array<std::size_t, 3>>& triangles);
 
+/// \ingroup PkgContentAwareResizing3Ref
+/// The anisotropy (`face_anisotropy()`) of a selection of triangles, as
+/// `summarize_anisotropy()` gives it; all 0 for an empty selection.
 struct Anisotropy_summary {
-  double mean = 0;  ///< weighted by the triangles' areas before
-  double max = 0;
-  std::size_t triangles = 0;
+  double mean = 0;            ///< weighted by the triangles' areas before (0 if they have none)
+  double max = 0;             ///< the largest anisotropy of the selected triangles
+  std::size_t triangles = 0;  ///< the number of selected triangles
 };
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// area-weighted mean and max of `anisotropy` over the triangles with `selected[t]`
 Anisotropy_summary summarize_anisotropy(const std::vector<Vec3>& before,
                                         const std::vector<std::array<std::size_t, 3>>& triangles,
                                         const std::vector<double>& anisotropy,
                                         const std::vector<bool>& selected);
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// triangles whose normal after is opposite to their normal under `reference`
 /// (the naive scaling), i.e. turned inside out
 std::size_t flipped_faces(const std::vector<Vec3>& reference, const std::vector<Vec3>& after,
                           const std::vector<std::array<std::size_t, 3>>& triangles);
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// per axis, |extent after - extent of target| / extent of target
 Vec3 extent_error(const std::vector<Vec3>& after, const Axis_box& target);
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// RMS residual of the best similarity (Umeyama) from the `vertices` before
 /// to after, over the diagonal of their box before times the fitted scale
 double part_shape_error(const std::vector<Vec3>& before, const std::vector<Vec3>& after,
                         const std::vector<std::size_t>& vertices);
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// RMS distance between the parts `a` and `b` of `points` (vertex k of a
 /// corresponding to vertex k of b) after the best rigid motion of a onto b,
 /// over the diagonal of a's box: 0 for congruent copies
 double congruence_residual(const std::vector<Vec3>& points, const std::vector<std::size_t>& a,
                            const std::vector<std::size_t>& b);
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// How far a resized region is from its `Region_target`.
 struct Region_target_error {
   double centroid = 0;   ///< from its destination, over the diagonal of the model's box before
@@ -65,12 +77,14 @@ struct Region_target_error {
   double shape = 0;      ///< `part_shape_error()` of the region
 };
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// the error of the model `after` against `target`, set on the model
 /// `before` resized by `scale` (`region_motion()`)
 Region_target_error region_target_error(const std::vector<Vec3>& before,
                                         const std::vector<Vec3>& after,
                                         const Region_target& target, const Vec3& scale);
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// the reflection (or rigid) residual of DESIGN.md: RMS of `|T(a_v) - a_s|`
 /// over the `pairs` (`symmetric_surface_pairs()`) of the model `after`
 /// (vertex `v`, surface point `s` moved with its triangle), for the T of

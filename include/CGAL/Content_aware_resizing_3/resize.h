@@ -53,9 +53,16 @@ class Resizer {
   using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
 
  public:
+  /// builds a resizer of `mesh` with every named parameter at its default.
+  /// Throws what `compute_model_importance()`, `detect_symmetries()` and the
+  /// `Model_resizer` constructor throw for the mesh's points and triangles
+  /// (`Input_error`, `Resizing_failure`).
   explicit Resizer(const TriangleMesh& mesh)
       : Resizer(mesh, std::nullopt, CGAL::parameters::default_values()) {}
 
+  /// builds a resizer of `mesh` with the named parameters `np` (listed
+  /// above); throws as the constructor without them does, also for options
+  /// out of range
   template <typename T, typename Tag, typename Base>
   Resizer(const TriangleMesh& mesh, const Named_function_parameters<T, Tag, Base>& np)
       : Resizer(mesh, std::nullopt, np) {}
@@ -116,6 +123,8 @@ class Resizer {
     return result;
   }
 
+  /// the `Model_resizer` doing the work, for its settings and diagnostics
+  /// (protective mesh, timings, symmetries kept)
   const Model_resizer& model_resizer() const { return *m_resizer; }
   /// the importance the resizer uses, per vertex in the order of `vertices(mesh)`
   const Model_importance& importance() const { return m_importance; }

@@ -48,20 +48,24 @@ enum class Linear_solver {
   pcg
 };
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// the back end `Solver_options` uses unless told: `cholmod` in builds with
 /// CHOLMOD, `simplicial_ldlt` otherwise
 Linear_solver default_linear_solver();
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// throws `Input_error` if this build lacks `solver` (CHOLMOD without
 /// CHOLMOD): no other back end is silently substituted
 void validate_linear_solver(Linear_solver solver);
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// the name of a back end, for logs and reports
 const char* linear_solver_name(Linear_solver solver);
 
 /// \ingroup PkgContentAwareResizing3Ref
 /// Solver parameters.
 struct Solver_options {
+  /// the energy minimised (default: `Energy::similarity`)
   Energy energy = Energy::similarity;
   /// weight of the Jacobian smoothness term (the paper's lambda2) relative
   /// to the content term
@@ -91,11 +95,12 @@ struct Solver_options {
   bool pcg_warm_start = true;
 };
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// A point located in the protective mesh: the vertices of its tetrahedron
 /// and its barycentric weights.
 struct Embedded_point {
-  std::array<std::size_t, 4> vertices;
-  std::array<double, 4> weights;
+  std::array<std::size_t, 4> vertices;  ///< the tetrahedron's vertices (protective-mesh indices)
+  std::array<double, 4> weights;  ///< the barycentric weight of each of `vertices`, summing to 1
 };
 
 /// \ingroup PkgContentAwareResizing3Ref
@@ -106,7 +111,7 @@ struct Embedded_point {
 /// fit, so that a part turned or scaled on request is not held back by its
 /// own stiffness.
 struct Region_constraint {
-  std::vector<Embedded_point> points;
+  std::vector<Embedded_point> points;  ///< the region's points, embedded (not empty)
   /// tetrahedra whose content target is the motion's linear part
   std::vector<std::size_t> tets;
   /// the pull of the whole region, spread evenly over its points: 1 is as
@@ -115,10 +120,12 @@ struct Region_constraint {
   double weight = 1;
 };
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// Where a region goes: its points' rest centroid c to `destination`, and
 /// every point p to `destination + linear (p - c)`.
 struct Region_motion {
   Mat3 linear{{{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}}};  ///< rotation x scale
+  /// where the region's rest centroid goes
   Vec3 destination{{0, 0, 0}};
 };
 
@@ -147,12 +154,15 @@ struct Symmetry_constraint {
   double weight = 2;
 };
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// Outcome of one solve.
 struct Solve_result {
   std::vector<Vec3> positions;  ///< new position of every protective-mesh vertex
   Vec3 box_scale{{1, 1, 1}};    ///< the scale of the box it solved for
   double min_det_J = 0;         ///< smallest det of a tetrahedron's deformation gradient
   std::size_t inverted_tets = 0;  ///< tetrahedra with det J <= 0 (or not a number)
+  /// wall-clock seconds of the solve (in a `Resizing_result`: of all the
+  /// solves its target took, retries included)
   double solve_seconds = 0;
   /// conjugate-gradient iterations of the solve's linear systems, all
   /// coordinates and global steps (0 for the direct solvers)
@@ -175,7 +185,10 @@ class Resizing_solver {
  public:
   /// `importance` holds a value in [0,1] per mesh vertex; a tetrahedron's
   /// content weight is 1 + (contrast - 1) x (mean importance of its vertices).
-  /// Throws `Input_error` for bad options (`validate_linear_solver()`) and
+  /// Throws `Input_error` for bad options (`validate_linear_solver()`), a
+  /// contrast below 1, an empty region or a weight out of range
+  /// (`std::invalid_argument` if `importance` does not hold one value per
+  /// mesh vertex or a region's tetrahedron is not one of the mesh), and
   /// `Resizing_failure` if the system is not positive definite or PCG does
   /// not converge on the precomputed first step.
   Resizing_solver(const Protective_mesh& mesh, const std::vector<double>& importance,
@@ -183,16 +196,20 @@ class Resizing_solver {
                   const Solver_options& options,
                   std::vector<Symmetry_constraint> symmetries = {});
   ~Resizing_solver();
+  /// takes over the state of the moved-from solver, which may then only be
+  /// destroyed or assigned to
   Resizing_solver(Resizing_solver&&) noexcept;
+  /// takes over the state of the moved-from solver, which may then only be
+  /// destroyed or assigned to
   Resizing_solver& operator=(Resizing_solver&&) noexcept;
 
   /// deforms the mesh so its box becomes `mesh.box.scaled(scale)`;
-  /// `motions[k]` is where region k goes (one per region). Progressive
-  /// steps ramp each motion from rest (the rotation by its angle). Throws
-  /// `Resizing_failure` if PCG does not converge. With `first_step_only`,
-  /// the first global step alone, at the full target: the precomputed one
-  /// (unless a symmetry mixes the axes), a cheap estimate of an iterated
-  /// solve.
+  /// `motions[k]` is where region k goes (one per region, or
+  /// `std::invalid_argument` is thrown). Progressive steps ramp each motion
+  /// from rest (the rotation by its angle). Throws `Resizing_failure` if PCG
+  /// does not converge. With `first_step_only`, the first global step alone,
+  /// at the full target: the precomputed one (unless a symmetry mixes the
+  /// axes), a cheap estimate of an iterated solve.
   Solve_result solve(const Vec3& scale, const std::vector<Region_motion>& motions = {},
                      bool first_step_only = false) const;
 
@@ -202,15 +219,19 @@ class Resizing_solver {
   /// one vector update per axis, which makes the model's extent correction
   /// of an iterated solve cheap. Equal to `solve(scale, motions)` for the
   /// paper's energy (one global step, no targets); otherwise close to it
-  /// when `scale` is near `solved.box_scale`.
+  /// when `scale` is near `solved.box_scale`. Throws `std::invalid_argument`
+  /// if `solved` does not hold one position per mesh vertex.
   Solve_result rescaled(const Solve_result& solved, const Vec3& scale) const;
 
   /// changes how `solve()` iterates: the options' `steps`, `iterations` and
-  /// `rotations`, which the factorisation does not depend on
+  /// `rotations`, which the factorisation does not depend on. Throws
+  /// `Input_error` if `steps` or `iterations` is below 1.
   void set_schedule(int steps, int iterations, bool rotations);
 
-  /// time the three factorisations (or preconditioners) took
+  /// the options the solver was built with, with the schedule of the last
+  /// `set_schedule()`
   const Solver_options& options() const;
+  /// wall-clock seconds the three factorisations (or preconditioners) took
   double factor_seconds() const;
   /// conjugate-gradient iterations of the precomputed first step (0 for the
   /// direct solvers)
@@ -223,6 +244,7 @@ class Resizing_solver {
   std::unique_ptr<Impl> m_impl;
 };
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// det of the deformation gradient of every tetrahedron from `mesh.points`
 /// to `positions`
 std::vector<double> deformation_determinants(const Protective_mesh& mesh,

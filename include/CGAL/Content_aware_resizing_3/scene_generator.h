@@ -144,6 +144,7 @@ Scene make_car();
 /// Throws `std::invalid_argument`, listing the valid names, otherwise.
 Scene make_scene(const std::string& name);
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// the names `make_scene()` accepts: "barbell", "table_vase", "car"
 std::vector<std::string> scene_names();
 

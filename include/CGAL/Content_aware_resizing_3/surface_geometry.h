@@ -18,19 +18,27 @@
 namespace CGAL {
 namespace Content_aware_resizing_3 {
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// Normals and areas of a triangle soup. Only shared vertex indices connect
 /// triangles, so the soup may be non-manifold, open or of many components.
 struct Surface_geometry {
   std::vector<Vec3> face_normals;  ///< unit, from the triangle's orientation; 0 if degenerate
+  /// area of every triangle
   std::vector<double> face_areas;
   std::vector<Vec3> vertex_normals;  ///< unit, area-weighted mean of the incident faces'; 0 if none
   std::vector<double> vertex_areas;  ///< a third of the incident faces' area (sums to the total)
+  /// the sum of the triangles' areas
   double total_area = 0;
 };
 
+/// \ingroup PkgContentAwareResizing3Ref
+/// the normals and areas of the triangle soup (`points`, `triangles`), one
+/// entry per triangle and per point (a point of no triangle gets 0)
+/// @pre every index in `triangles` is `< points.size()` (not checked)
 Surface_geometry surface_geometry(const std::vector<Vec3>& points,
                                   const std::vector<std::array<std::size_t, 3>>& triangles);
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// @brief calls `f(p, weight, barycentric)` for samples `p` covering the
 /// triangle (`a`, `b`, `c`) of area `area`, the weights summing to `area`;
 /// `barycentric` are `p`'s coordinates with respect to `a`, `b`, `c`.

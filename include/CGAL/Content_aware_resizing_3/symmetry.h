@@ -18,9 +18,14 @@
 namespace CGAL {
 namespace Content_aware_resizing_3 {
 
-using Mat3 = std::array<Vec3, 3>;  ///< row-major 3x3 matrix
+/// \ingroup PkgContentAwareResizing3Ref
+/// A 3x3 matrix, row-major: `m[i][j]` is row `i`, column `j`.
+using Mat3 = std::array<Vec3, 3>;
 
 /// \ingroup PkgContentAwareResizing3Ref
+/// The kind of transformation of a `Symmetry_relation`: `reflection`, a
+/// reflection in a plane, or `rigid`, a rigid motion (a proper rotation
+/// followed by a translation).
 enum class Symmetry_type { reflection, rigid };
 
 /// \ingroup PkgContentAwareResizing3Ref
@@ -32,11 +37,14 @@ enum class Symmetry_type { reflection, rigid };
 /// model with `q` close to the image of `p`; resizing keeps every pair
 /// related by one (fitted) transformation of the same type.
 struct Symmetry_relation {
-  Symmetry_type type = Symmetry_type::reflection;
-  Vec3 normal{{1, 0, 0}};
-  double offset = 0;
+  Symmetry_type type = Symmetry_type::reflection;  ///< which of the two maps applies
+  Vec3 normal{{1, 0, 0}};  ///< reflection: the plane's unit normal (default: +x)
+  double offset = 0;       ///< reflection: the plane is `normal . x = offset`
+  /// rigid motion: the rotation, a proper orthogonal matrix (default: the identity)
   Mat3 rotation{{{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}}};
-  Vec3 translation{{0, 0, 0}};
+  Vec3 translation{{0, 0, 0}};  ///< rigid motion: the translation applied after `rotation`
+  /// the related point pairs `{p, q}`, `q` near the image of `p`; without
+  /// pairs only a mirrored protective mesh keeps the relation (`Symmetry_use`)
   std::vector<std::array<Vec3, 2>> pairs;
   /// model vertices on either side of the relation (sorted), for reports
   std::vector<std::size_t> support;
@@ -44,23 +52,32 @@ struct Symmetry_relation {
   double weight = 1;
 };
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// A vertex of a model and a point of its surface (a triangle and
 /// barycentric weights) at the vertex's image under a relation: a pair that
 /// moves with the model whatever its tessellation.
 struct Surface_pair {
-  std::size_t vertex;
-  std::size_t triangle;
+  std::size_t vertex;    ///< index of the vertex in the model's points
+  std::size_t triangle;  ///< index, in the model's triangles, of the triangle holding the point
+  /// barycentric weights of the point with respect to the triangle's three
+  /// vertices, in the triangle's order
   std::array<double, 3> weights;
 };
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// the image of `x` under `relation`'s transformation
 Vec3 image(const Symmetry_relation& relation, const Vec3& x);
-/// the inverse image (a reflection is its own inverse)
+/// \ingroup PkgContentAwareResizing3Ref
+/// the preimage of `x` under `relation`'s transformation (a reflection is
+/// its own inverse)
 Vec3 preimage(const Symmetry_relation& relation, const Vec3& x);
 
-/// the rotation by `degrees` about `axis` (not zero; right-handed)
+/// \ingroup PkgContentAwareResizing3Ref
+/// the rotation by `degrees` about `axis` (right-handed); throws
+/// `std::invalid_argument` if `axis` is zero
 Mat3 axis_rotation(const Vec3& axis, double degrees);
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// @brief fits `relation`'s transformation (keeping its type) to `pairs`,
 /// minimising `sum |T(p) - q|^2` in closed form.
 ///
@@ -72,19 +89,24 @@ Mat3 axis_rotation(const Vec3& axis, double degrees);
 /// gradients there) and `kappa sum |R C_p - C_q|_F^2` joins the energy, the
 /// paper's frame alignment (its Eq. 3). Needs at least one pair (three not
 /// on a line for a rigid motion to be determined; fewer leave it partly
-/// arbitrary but still optimal).
+/// arbitrary but still optimal). Throws `std::invalid_argument` for no pairs
+/// or for `frames` neither empty nor of one entry per pair.
 void fit_transformation(Symmetry_relation& relation, const std::vector<std::array<Vec3, 2>>& pairs,
                         const std::vector<std::array<Mat3, 2>>& frames = {}, double kappa = 0);
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// sets the weight of every relation to the mean of `importance` (one value
 /// per model vertex) over its support, the paper's w_i (its section 4.6):
 /// relations between important parts count, those within space that is
 /// meant to stretch give way. A relation without support keeps its weight.
+/// @pre every support vertex indexes `importance` (throws `std::out_of_range`
+///      otherwise)
 void weight_by_importance(std::vector<Symmetry_relation>& relations,
                           const std::vector<double>& importance);
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// RMS of `|T(p) - q|` over `pairs` after fitting T (of `relation`'s type)
-/// to them: the reflection (or rigid) residual of DESIGN.md
+/// to them: the reflection (or rigid) residual of DESIGN.md; 0 without pairs
 double symmetry_residual(const Symmetry_relation& relation,
                          const std::vector<std::array<Vec3, 2>>& pairs);
 

@@ -17,6 +17,8 @@
 namespace CGAL {
 namespace Content_aware_resizing_3 {
 
+/// \ingroup PkgContentAwareResizing3Ref
+/// A point or vector: its x, y and z coordinates.
 using Vec3 = std::array<double, 3>;
 
 /// \ingroup PkgContentAwareResizing3Ref
@@ -28,11 +30,14 @@ using Progress = std::function<void(const std::string& stage, double fraction)>;
 /// \ingroup PkgContentAwareResizing3Ref
 /// An axis-aligned box.
 struct Axis_box {
-  Vec3 min{{0, 0, 0}};
-  Vec3 max{{0, 0, 0}};
+  Vec3 min{{0, 0, 0}};  ///< the corner of smallest coordinates (default: the origin)
+  Vec3 max{{0, 0, 0}};  ///< the corner of largest coordinates (default: the origin)
 
+  /// the length of the box along `axis` (0, 1 or 2 for x, y, z): `max[axis] - min[axis]`
   double extent(int axis) const { return max[axis] - min[axis]; }
+  /// the coordinate of the box's centre along `axis` (0, 1 or 2 for x, y, z)
   double center(int axis) const { return 0.5 * (max[axis] + min[axis]); }
+  /// the length of the box's diagonal
   double diagonal() const;
   /// the box enlarged on every side by `fraction` of its diagonal
   Axis_box enlarged(double fraction) const;
@@ -46,6 +51,7 @@ struct Axis_box {
   }
 };
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// the bounding box of `points`; throws `std::invalid_argument` if empty
 Axis_box bounding_box(const std::vector<Vec3>& points);
 
@@ -54,28 +60,43 @@ Axis_box bounding_box(const std::vector<Vec3>& points);
 /// assumption of manifoldness, orientation or connectivity. Resizing moves
 /// `points` and never touches `polygons`.
 struct Polygon_soup {
-  std::vector<Vec3> points;
+  std::vector<Vec3> points;  ///< the vertex positions
+  /// per polygon, the indices into `points` of its vertices, in order around it
   std::vector<std::vector<std::size_t>> polygons;
 };
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// connected component of every vertex (components joined through shared
-/// polygon vertices), numbered by decreasing vertex count (0 = largest)
+/// polygon vertices), numbered by decreasing vertex count (0 = largest; ties
+/// by smallest vertex index); a vertex of no polygon is a component of its
+/// own. `number_of_components`, if not null, receives the number of components.
+/// @pre every index in `soup.polygons` is `< soup.points.size()` (not checked)
 std::vector<std::size_t> connected_components(const Polygon_soup& soup,
                                               std::size_t* number_of_components = nullptr);
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// the polygons split into triangles (fans), with the polygon each came from
 struct Triangulated_faces {
+  /// the triangles, vertex indices of the soup: polygon `p` gives
+  /// `(p[0], p[k], p[k + 1])` for `k = 1 .. p.size() - 2`, in order
   std::vector<std::array<std::size_t, 3>> triangles;
+  /// per triangle, the index in `Polygon_soup::polygons` of its polygon
   std::vector<std::size_t> polygon_of_triangle;
 };
+
+/// \ingroup PkgContentAwareResizing3Ref
+/// the polygons of `soup` fanned into triangles from their first vertex, in
+/// polygon order; polygons of fewer than 3 vertices give none
 Triangulated_faces triangulate_polygons(const Polygon_soup& soup);
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// Thrown for input that cannot be processed (bad file, bad value); `what()`
 /// is one line naming the problem. Tools map it to exit code 2.
 struct Input_error : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// \ingroup PkgContentAwareResizing3Ref
 /// Thrown when no acceptable result could be computed (for example every
 /// retry still folded a tetrahedron). Tools map it to exit code 1.
 struct Resizing_failure : std::runtime_error {
