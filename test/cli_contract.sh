@@ -42,7 +42,7 @@ check "same number of vertex lines" test "$(head -2 paper.off | tail -1)" = "$(h
 check "faces kept exactly" cmp -s <(tail -n 6896 paper.off) <(tail -n 6896 barbell.off)
 check "report has importance.ply" grep -q "property float importance" rep/importance.ply
 is_png() { test "$(head -c 4 "$1" | tail -c 3)" = PNG; }
-for picture in importance symmetry resizing distortion; do
+for picture in importance symmetry resizing distortion protective_mesh; do
   check "report has $picture.png" is_png rep/$picture.png
 done
 check "distortion.ply: every triangle" grep -q "element face 6896" rep/distortion.ply
@@ -75,7 +75,7 @@ check "analysis writes no resizing" test -z "$(grep -l '"quality"' ana/report.js
 check "importance.ply has every vertex" grep -q "element vertex 3456" ana/importance.ply
 check "importance.ply has colours" grep -q "property uchar red" ana/importance.ply
 check "analysis pictures its symmetries" is_png ana/symmetry.png
-check "analysis pictures no resizing" test ! -e ana/resizing.png -a ! -e ana/distortion.ply
+check "analysis pictures no resizing" test ! -e ana/resizing.png -a ! -e ana/distortion.ply -a ! -e ana/protective_mesh.png
 "$CAR_RESIZE" barbell.off --analyze --report anay --report-up y --quiet
 check "report-up y" is_png anay/symmetry.png
 "$CAR_RESIZE" --help >help.txt

@@ -474,3 +474,29 @@ TEST(ReportPictures, DistortionOfAShapeKeptIsDarkAndOfAStretchIsLight) {
   EXPECT_GT(light_left, 1000u);  // yellow: light, little blue
   EXPECT_GT(dark_right, 1000u);
 }
+
+TEST(ReportPictures, ProtectiveMeshCutShowsTheImportantSideBright) {
+  const CAR::Axis_box box{{{-1, -1, -1}}, {{1, 1, 1}}};
+  const std::vector<CAR::Vec3> samples{{{0, 0, 0}}};
+  CAR::Protective_mesh_options options;
+  options.target_tets = 500;
+  const CAR::Protective_mesh mesh =
+      CAR::make_protective_mesh(box, box.diagonal(), samples, {0, 0, 0}, options);
+  std::vector<CAR::Vec3> stretched = mesh.points;
+  for (CAR::Vec3& p : stretched) p[0] *= 2;
+  const auto bright = [](const Image& image) {  // above the legend
+    const CAR::cli::Layout layout;
+    std::size_t n = 0;
+    for (int y = 0; y < image.height - CAR::cli::legend_height(layout) - layout.padding; ++y)
+      for (int x = 0; x < image.width; ++x)
+        n += luminance(image.pixel(x, y)) > 0.5 && image.pixel(x, y)[2] < 120;  // yellow-green
+    return n;
+  };
+  std::vector<double> none(mesh.points.size(), 0.0), left(mesh.points.size(), 0.0);
+  for (std::size_t v = 0; v < mesh.points.size(); ++v) left[v] = mesh.points[v][0] < 0 ? 1 : 0;
+  const Image plain = CAR::cli::protective_mesh_picture(mesh, stretched, none);
+  const Image marked = CAR::cli::protective_mesh_picture(mesh, stretched, left);
+  EXPECT_EQ(marked.width, plain.width);
+  EXPECT_GT(bright(marked), 5000u);  // the cut's important half, in both panels
+  EXPECT_EQ(bright(plain), 0u);
+}

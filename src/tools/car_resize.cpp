@@ -217,7 +217,7 @@ CAR::cli::Json analysis_report(const CAR::cli::Options& o, const CAR::Model_impo
 // The files of a report: the analysis, then those of a resizing.
 struct Report_files {
   std::string json, importance_ply, importance_png, symmetry_png;
-  std::string resizing_png, distortion_png, distortion_ply;
+  std::string resizing_png, distortion_png, distortion_ply, protective_mesh_png;
 
   explicit Report_files(const std::string& dir) {
     const std::filesystem::path d(dir);
@@ -229,19 +229,36 @@ struct Report_files {
     resizing_png = in("resizing.png");
     distortion_png = in("distortion.png");
     distortion_ply = in("distortion.ply");
+    protective_mesh_png = in("protective_mesh.png");
   }
   std::vector<std::string> all() const {
-    return {json,         importance_ply, importance_png, symmetry_png,
-            resizing_png, distortion_png, distortion_ply};
+    return {json,         importance_ply, importance_png, symmetry_png,       resizing_png,
+            distortion_png, distortion_ply, protective_mesh_png};
   }
 };
 
+// What a report pictures of a resizing by `scale`: the model's result, and
+// the protective mesh at rest (that of the first step) with its importance
+// and deformed (the last step's positions).
+struct Resized {
+  const std::vector<CAR::Vec3>& points;
+  const CAR::Vec3& scale;
+  const CAR::Protective_mesh& mesh;
+  const std::vector<double>& mesh_importance;
+  const std::vector<CAR::Vec3>& deformed_mesh;
+};
+
 // The report's pictures and distortion PLY of a resizing: the input, naive
-// scaling by `scale` and `result` side by side, and the distortion of each.
+// scaling and the result side by side, the distortion of each, and the
+// protective mesh.
 void write_resizing_pictures(const Report_files& files, const CAR::Polygon_soup& input,
-                             const CAR::Triangulated_faces& faces,
-                             const std::vector<CAR::Vec3>& result, const CAR::Vec3& scale,
+                             const CAR::Triangulated_faces& faces, const Resized& resized,
                              int up) {
+  const std::vector<CAR::Vec3>& result = resized.points;
+  const CAR::Vec3& scale = resized.scale;
+  CAR::cli::write_png_file(files.protective_mesh_png,
+                           CAR::cli::protective_mesh_picture(resized.mesh, resized.deformed_mesh,
+                                                             resized.mesh_importance, up));
   const std::vector<CAR::Vec3> naive = CAR::naive_scaling(input.points, scale);
   const auto& triangles = faces.triangles;
   CAR::cli::write_png_file(
@@ -253,9 +270,9 @@ void write_resizing_pictures(const Report_files& files, const CAR::Polygon_soup&
   CAR::cli::write_png_file(files.distortion_png,
                            CAR::cli::distortion_picture(naive, result, triangles, naive_anisotropy,
                                                         anisotropy, colour_max, up));
-  CAR::Polygon_soup resized{result, {}};
-  for (const auto& t : triangles) resized.polygons.push_back({t[0], t[1], t[2]});
-  CAR::cli::write_fields_ply(files.distortion_ply, resized, {},
+  CAR::Polygon_soup triangulated{result, {}};
+  for (const auto& t : triangles) triangulated.polygons.push_back({t[0], t[1], t[2]});
+  CAR::cli::write_fields_ply(files.distortion_ply, triangulated, {},
                              {{"anisotropy", &anisotropy, colour_max},
                               {"naive_anisotropy", &naive_anisotropy, colour_max}});
 }
@@ -464,9 +481,8 @@ int run(const CAR::cli::Options& o) {
                      .set("saliency", importance.saliency_seconds)
                      .set("vulnerability", importance.vulnerability_seconds)
                      .set("symmetry", symmetry_seconds);
-  // written last, so that a failed run leaves no report; `result` is that
-  // of a resizing by `scale`, null for --analyze
-  const auto write_report = [&](const std::vector<CAR::Vec3>* result, const CAR::Vec3& scale) {
+  // written last, so that a failed run leaves no report; `resized` null for --analyze
+  const auto write_report = [&](const Resized* resized) {
     if (o.report_dir.empty()) return;
     std::error_code ec;  // a folder that cannot be made shows as a file that cannot be written
     std::filesystem::create_directories(o.report_dir, ec);
@@ -479,7 +495,7 @@ int run(const CAR::cli::Options& o) {
     CAR::cli::write_png_file(files.symmetry_png,
                              CAR::cli::symmetry_picture(soup.points, faces.triangles, symmetries,
                                                         o.report_up));
-    if (result) write_resizing_pictures(files, soup, faces, *result, scale, o.report_up);
+    if (resized) write_resizing_pictures(files, soup, faces, *resized, o.report_up);
     report.set("timings_s", timings.set("total", seconds_since(start)));
     report.set("peak_memory_mb", peak_memory_mb());
     CAR::cli::write_text_file(files.json, report.dump() + "\n");
@@ -489,7 +505,7 @@ int run(const CAR::cli::Options& o) {
       report.set("symmetries",
                  symmetry_report(symmetries, user_relations, soup.points, faces.triangles,
                                  nullptr, o.scale));
-    write_report(nullptr, o.scale);
+    write_report(nullptr);
     log("done");
     return EXIT_SUCCESS;
   }
@@ -511,6 +527,10 @@ int run(const CAR::cli::Options& o) {
       if (!pm.mirror_vertex[a].empty()) mirrored.push(Json(std::string(1, "xyz"[a])));
   }
   const CAR::Preparation_timings preparation = resizer.timings();
+  // for the report's picture: later steps deform this mesh further
+  const CAR::Protective_mesh rest_mesh =
+      o.report_dir.empty() ? CAR::Protective_mesh() : resizer.protective_mesh();
+  const std::vector<double> rest_mesh_importance = resizer.mesh_importance();
   const std::vector<CAR::Symmetry_use> symmetry_uses = resizer.symmetry_uses();
   const CAR::Axis_box model_box = resizer.model_box();
 
@@ -607,7 +627,8 @@ int run(const CAR::cli::Options& o) {
                                total, symmetry_uses));
     report.set("protective_mesh_mirrored_about", mirrored);
   }
-  write_report(&points, total);
+  const Resized resized{points, total, rest_mesh, rest_mesh_importance, result.mesh.positions};
+  write_report(&resized);
   log("done");
   return EXIT_SUCCESS;
 }

@@ -399,6 +399,8 @@ options:
                                        scaling and of the result
                        distortion.ply  the result with both as face
                                        properties, coloured by its own
+                       protective_mesh.png  the tet mesh cut through the
+                                       middle, at rest and deformed
   --report-up A      the axis x, y or z that points up in the report's
                      pictures (z; many scanned models have y up)
   --threads N        worker threads (default: all cores)

@@ -160,6 +160,49 @@ Image distortion_picture(const std::vector<Vec3>& naive_model,
       "per-face anisotropy s1/s2 - 1", 0, colour_max);
 }
 
+Image protective_mesh_picture(const Protective_mesh& mesh, const std::vector<Vec3>& deformed,
+                              const std::vector<double>& importance, int up) {
+  // the tets beyond the mid-plane of the box across the horizontal axis that
+  // faces the camera most, chosen at rest, and the faces where they meet
+  // the removed ones: the cut runs through the middle of the model
+  const std::vector<Vec3> rest = upright(mesh.points, up);
+  const Axis_box box = bounding_box(rest);
+  const Vec3 towards_camera = view_direction(camera);
+  const int across = std::abs(towards_camera[0]) > std::abs(towards_camera[1]) ? 0 : 1;
+  std::vector<std::array<std::size_t, 3>> faces;
+  for (const auto& t : mesh.tets) {
+    const double centroid =
+        (rest[t[0]][across] + rest[t[1]][across] + rest[t[2]][across] + rest[t[3]][across]) / 4;
+    if ((centroid - box.center(across)) * towards_camera[across] > 0) continue;
+    for (int skip = 0; skip < 4; ++skip) {
+      std::array<std::size_t, 3> face;
+      for (int k = 0, i = 0; k < 4; ++k)
+        if (k != skip) face[std::size_t(i++)] = t[std::size_t(k)];
+      std::sort(face.begin(), face.end());
+      faces.push_back(face);
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+  Triangles boundary;  // the faces of one kept tet only
+  for (std::size_t i = 0; i < faces.size();) {
+    std::size_t j = i;
+    while (j < faces.size() && faces[j] == faces[i]) ++j;
+    if (j - i == 1) boundary.push_back(faces[i]);
+    i = j;
+  }
+  const std::vector<Vec3> moved = upright(deformed, up);
+  const Axis_box frame = frame_of({&rest, &moved});
+  const int height = fitting_height(frame, camera, panel_width);
+  const std::vector<Rgb> colours = heat_colours(importance, 0, 1);
+  std::vector<Image> panels;
+  for (const auto* points : {&rest, &moved})
+    panels.push_back(render_mesh(*points, boundary, colours, Colour_binding::per_vertex, frame,
+                                 camera, panel_width, height));
+  return append_legend(
+      compose_panels(panels, {"at rest", "deformed"}, "protective mesh, cut through the middle"),
+      "importance of the mesh's vertices", 0, 1);
+}
+
 Image symmetry_picture(const std::vector<Vec3>& model, const Triangles& triangles,
                        const std::vector<Symmetry_relation>& relations, int up,
                        std::size_t max_panels) {

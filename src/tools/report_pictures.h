@@ -8,6 +8,7 @@
 #ifndef CAR3_TOOLS_REPORT_PICTURES_H
 #define CAR3_TOOLS_REPORT_PICTURES_H
 
+#include <CGAL/Content_aware_resizing_3/protective_mesh.h>
 #include <CGAL/Content_aware_resizing_3/symmetry.h>
 #include <CGAL/Content_aware_resizing_3/types.h>
 
@@ -47,6 +48,12 @@ Image distortion_picture(const std::vector<Vec3>& naive, const std::vector<Vec3>
                          const Triangles& triangles, const std::vector<double>& naive_anisotropy,
                          const std::vector<double>& result_anisotropy, double colour_max,
                          int up = 2);
+
+/// the protective mesh cut in half across the view, at rest and deformed (`deformed`: a
+/// position per mesh vertex), its cut faces coloured by the importance of the mesh's
+/// vertices: fine and stiff around what matters, coarse and stretched elsewhere
+Image protective_mesh_picture(const Protective_mesh& mesh, const std::vector<Vec3>& deformed,
+                              const std::vector<double>& importance, int up = 2);
 
 /// a panel per relation (at most `max_panels`), on the input: the vertices it relates
 /// orange on one side and blue on the other (of a reflection's plane; of the plane
