@@ -181,7 +181,7 @@ bool fit_local_quadric(const Sites& sites, const Surface_geometry& geometry, std
 // once, so `f` may write to per-vertex slots)
 template <typename F>
 void for_each_local_quadric(const Sites& sites, const Surface_geometry& geometry, int neighbors,
-                            F&& f, const Progress& progress = {}) {
+                            F&& f, const Progress& progress = {}, const std::string& stage = "") {
   // only sites with a normal can be fitted to, so only they are searched
   std::vector<Point_3> tree_points;
   std::vector<std::size_t> tree_sites;
@@ -200,8 +200,7 @@ void for_each_local_quadric(const Sites& sites, const Surface_geometry& geometry
   tree.build();  // before the threads query it
   const Knn_distance distance(point_map);
   internal::parallel_for_reporting(
-      tree_sites.size(), progress, "saliency: curvature",
-      [&](const tbb::blocked_range<std::size_t>& range) {
+      tree_sites.size(), progress, stage, [&](const tbb::blocked_range<std::size_t>& range) {
         std::vector<std::size_t> found_sites;
         std::vector<Fit_sample> samples;
         Local_quadric quadric;
@@ -231,7 +230,7 @@ std::vector<double> site_curvature(const Sites& sites, const Surface_geometry& g
       [&](std::size_t v, const Local_quadric& q) {
         curvature[v] = std::abs(q.a + q.c) / (2 * q.h);
       },
-      progress);
+      progress, "saliency: curvature");
   return curvature;
 }
 
@@ -277,7 +276,7 @@ std::vector<double> mean_curvature(const std::vector<Vec3>& points,
 
 Principal_curvatures principal_curvatures(const std::vector<Vec3>& points,
                                           const std::vector<std::array<std::size_t, 3>>& triangles,
-                                          int neighbors) {
+                                          int neighbors, const Progress& progress) {
   const std::vector<std::size_t> used = used_vertices(points, triangles);
   if (neighbors < min_fit_neighbors)
     throw Input_error("curvature neighbours must be at least " + std::to_string(min_fit_neighbors));
@@ -288,27 +287,28 @@ Principal_curvatures principal_curvatures(const std::vector<Vec3>& points,
   result.direction1.assign(n, Vec3{0, 0, 0});
   result.direction2.assign(n, Vec3{0, 0, 0});
   result.normal.assign(n, Vec3{0, 0, 0});
-  for_each_local_quadric(make_sites(points, used), surface_geometry(points, triangles), neighbors,
-                         [&](std::size_t v, const Local_quadric& q) {
-                           // eigen-decomposition of the Hessian [[a, b], [b, c]]; the surface
-                           // bends away from n where it is negative, hence the minus sign
-                           const double half_trace = 0.5 * (q.a + q.c),
-                                        half_gap = 0.5 * (q.a - q.c);
-                           const double radius = std::hypot(half_gap, q.b);
-                           const double low = half_trace - radius, high = half_trace + radius;
-                           // direction of the eigenvalue `high` in (t1, t2): angle phi with tan 2
-                           // phi = 2b / (a - c)
-                           const double phi = 0.5 * std::atan2(q.b, half_gap);
-                           const Vec3 along_high{std::cos(phi) * q.t1[0] + std::sin(phi) * q.t2[0],
-                                                 std::cos(phi) * q.t1[1] + std::sin(phi) * q.t2[1],
-                                                 std::cos(phi) * q.t1[2] + std::sin(phi) * q.t2[2]};
-                           const bool high_first = std::abs(high) >= std::abs(low);
-                           result.k1[v] = -(high_first ? high : low) / q.h;
-                           result.k2[v] = -(high_first ? low : high) / q.h;
-                           result.direction1[v] = high_first ? along_high : cross(q.n, along_high);
-                           result.direction2[v] = cross(q.n, result.direction1[v]);
-                           result.normal[v] = q.n;
-                         });
+  for_each_local_quadric(
+      make_sites(points, used), surface_geometry(points, triangles), neighbors,
+      [&](std::size_t v, const Local_quadric& q) {
+        // eigen-decomposition of the Hessian [[a, b], [b, c]]; the surface
+        // bends away from n where it is negative, hence the minus sign
+        const double half_trace = 0.5 * (q.a + q.c), half_gap = 0.5 * (q.a - q.c);
+        const double radius = std::hypot(half_gap, q.b);
+        const double low = half_trace - radius, high = half_trace + radius;
+        // direction of the eigenvalue `high` in (t1, t2): angle phi with tan 2
+        // phi = 2b / (a - c)
+        const double phi = 0.5 * std::atan2(q.b, half_gap);
+        const Vec3 along_high{std::cos(phi) * q.t1[0] + std::sin(phi) * q.t2[0],
+                              std::cos(phi) * q.t1[1] + std::sin(phi) * q.t2[1],
+                              std::cos(phi) * q.t1[2] + std::sin(phi) * q.t2[2]};
+        const bool high_first = std::abs(high) >= std::abs(low);
+        result.k1[v] = -(high_first ? high : low) / q.h;
+        result.k2[v] = -(high_first ? low : high) / q.h;
+        result.direction1[v] = high_first ? along_high : cross(q.n, along_high);
+        result.direction2[v] = cross(q.n, result.direction1[v]);
+        result.normal[v] = q.n;
+      },
+      progress, "curvature");
   return result;
 }
 

@@ -1086,7 +1086,11 @@ std::vector<Symmetry_relation> detect_symmetries(
 
   start = std::chrono::steady_clock::now();
   const Principal_curvatures curvatures =
-      principal_curvatures(points, triangles, options.curvature_neighbors);
+      principal_curvatures(points, triangles, options.curvature_neighbors,
+                           options.progress ? Progress([&](const std::string&, double fraction) {
+                             options.progress("symmetry: curvature", fraction);
+                           })
+                                            : Progress());
   spent.curvature = seconds_since(start);
 
   start = std::chrono::steady_clock::now();

@@ -66,7 +66,7 @@ std::vector<CAR::Symmetry_relation> model_symmetries(
     const CAR::cli::Options& o, const CAR::Polygon_soup& soup,
     const std::vector<std::array<std::size_t, 3>>& triangles,
     const std::vector<std::size_t>& component, std::size_t components,
-    const std::vector<double>& importance) {
+    const std::vector<double>& importance, const CAR::Progress& progress) {
   std::vector<CAR::Symmetry_relation> relations;
   for (const auto& plane : o.reflections) {
     CAR::Symmetry_relation r;
@@ -84,7 +84,9 @@ std::vector<CAR::Symmetry_relation> model_symmetries(
                                             CAR::cli::select_region(a, soup, component, components),
                                             CAR::cli::select_region(b, soup, component, components)));
   if (o.detect_symmetry) {
-    auto detected = CAR::detect_symmetries(soup.points, triangles);
+    CAR::Symmetry_detection_options detection;
+    detection.progress = progress;
+    auto detected = CAR::detect_symmetries(soup.points, triangles, detection);
     CAR::weight_by_importance(detected, importance);
     for (auto& r : detected) relations.push_back(std::move(r));
   }
@@ -455,7 +457,8 @@ int run(const CAR::cli::Options& o) {
   if (o.detect_symmetry) log("detecting symmetry");
   t0 = Clock::now();
   const auto symmetries =
-      model_symmetries(o, soup, faces.triangles, component, components, importance.importance);
+      model_symmetries(o, soup, faces.triangles, component, components, importance.importance,
+                       progress);
   const double symmetry_seconds = seconds_since(t0);
   const std::size_t user_relations = o.reflections.size() + o.rigid_pairs.size();
 

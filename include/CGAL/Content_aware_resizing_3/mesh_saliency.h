@@ -114,10 +114,12 @@ struct Principal_curvatures {
 /// gives 0 get zero curvatures, directions and normal. Runs in parallel;
 /// the result does not depend on the number of threads.
 ///
+/// `progress`, if given, is told the fit's progress as the stage "curvature".
+///
 /// @pre as for `mean_curvature()`.
 Principal_curvatures principal_curvatures(const std::vector<Vec3>& points,
                                           const std::vector<std::array<std::size_t, 3>>& triangles,
-                                          int neighbors = 16);
+                                          int neighbors = 16, const Progress& progress = {});
 
 /// \ingroup PkgContentAwareResizing3Ref
 /// The output of `mesh_saliency()`, one value per point.

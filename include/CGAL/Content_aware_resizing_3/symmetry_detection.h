@@ -83,6 +83,9 @@ struct Symmetry_detection_options {
   std::size_t maximum_relations = 10;
   /// at most this many pairs per relation (a uniform subset of the support)
   std::size_t maximum_pairs = 2000;
+  /// told the progress of the curvature fit, the part that grows with the
+  /// model (the rest works on about `samples` points)
+  Progress progress;
 };
 
 /// \ingroup PkgContentAwareResizing3Ref
