@@ -330,8 +330,8 @@ TEST(MeshSaliency, BadInputIsRejected) {
   rejects([](CAR::Saliency_options& o) { o.noise_floor = -1; });
 }
 
-// A progress callback sees each stage rise to 1, and the slices it reports
-// between change nothing: the same saliency bit for bit.
+// A progress callback sees each stage rise to 1 and changes nothing: the
+// same saliency bit for bit.
 TEST(MeshSaliency, ProgressReportsEachStageToTheEndAndChangesNothing) {
   const CAR::Polygon_soup box = CAR::make_box({{0, 0, 0}, {1, 1, 0.2}}, 0.02);
   const CAR::Mesh_saliency plain = CAR::mesh_saliency(box.points, triangles_of(box));

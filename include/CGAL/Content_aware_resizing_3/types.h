@@ -23,7 +23,7 @@ using Vec3 = std::array<double, 3>;
 
 /// \ingroup PkgContentAwareResizing3Ref
 /// Told how far a long stage is: its name and the fraction done, in [0, 1],
-/// from the thread that called the stage, a few dozen times per stage.
+/// from the thread that called the stage, up to about fifty times per stage.
 /// Empty: nothing is told.
 using Progress = std::function<void(const std::string& stage, double fraction)>;
 
