@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -68,30 +69,61 @@ struct Ply_layout {
   struct Property {
     std::string count_type;  // empty for a scalar
     std::string value_type;
+    std::string name;
   };
   struct Element {
+    std::string name;
     std::size_t items = 0;
     std::vector<Property> properties;
   };
   std::vector<Element> elements;
 };
 
-bool is_ply_type(const std::string& type) {
-  for (const char* known :
-       {"char", "int8", "uchar", "uint8", "short", "int16", "ushort", "uint16", "int", "int32",
-        "uint", "uint32", "float", "float32", "double", "float64"})
+bool is_ply_integer_type(const std::string& type) {
+  for (const char* known : {"char", "int8", "uchar", "uint8", "short", "int16", "ushort", "uint16",
+                            "int", "int32", "uint", "uint32"})
     if (type == known) return true;
   return false;
 }
 
-// CGAL 5.5's PLY reader fails on four malformed headers, refused here: a
+bool is_ply_type(const std::string& type) {
+  return is_ply_integer_type(type) || type == "float" || type == "float32" || type == "double" ||
+         type == "float64";
+}
+
+// CGAL 5.5 reads the colours of a vertex or face element as uchar when it has
+// a uchar red or r, green or g, and blue or b, then looks red, green, blue
+// (or r, g, b if red is not a uchar) up by name, as uchar: one of another type
+// it reads through a null pointer. The colour of that kind, or empty.
+std::string ply_colour_problem(const Ply_layout::Element& element) {
+  const auto type_of = [&](const std::string& name) -> std::string {
+    for (const auto& p : element.properties)  // the first of the name, as CGAL finds it
+      if (p.name == name) return p.count_type.empty() ? p.value_type : "list";
+    return "";
+  };
+  const auto is_uchar = [&](const std::string& name) {
+    return type_of(name) == "uchar" || type_of(name) == "uint8";
+  };
+  if (!((is_uchar("red") || is_uchar("r")) && (is_uchar("green") || is_uchar("g")) &&
+        (is_uchar("blue") || is_uchar("b"))))
+    return "";
+  using Names = std::array<const char*, 3>;
+  const Names names = is_uchar("red") ? Names{"red", "green", "blue"} : Names{"r", "g", "b"};
+  for (const char* name : names)
+    if (!type_of(name).empty() && !is_uchar(name))
+      return element.name + " colour " + name + " of type " + type_of(name);
+  return "";
+}
+
+// CGAL 5.5's PLY reader fails on these malformed headers, refused here: a
 // `property` line before any `element` (added to the back() of the empty
-// element list), a vertex coordinate x, y or z that is not a float or a
-// double, or a halfedge's source or target that is not a uint (each read as
-// one through a null pointer), and an element counting more
-// items than the file has bytes (an element without properties is counted
-// through, for ever); also a header without its end. Reads the header from
-// `in` into `layout`, leaving `in` at the body; the problem, or empty.
+// element list); a vertex coordinate x, y or z that is not a float or a
+// double, a halfedge's source or target that is not a uint, or a colour as
+// ply_colour_problem() says (each read as one through a null pointer); an
+// element counting more items than the file has bytes (an element without
+// properties is counted through, for ever); a header without its end. Reads
+// the header from `in` into `layout`, leaving `in` at the body; the problem,
+// or empty.
 std::string read_ply_header(std::istream& in, std::uintmax_t bytes, Ply_layout& layout) {
   std::string line, keyword, element;
   for (int number = 1; std::getline(in, line); ++number) {
@@ -105,16 +137,21 @@ std::string read_ply_header(std::istream& in, std::uintmax_t bytes, Ply_layout& 
       continue;
     }
     if (!(words >> keyword)) return "an empty header line";
-    if (keyword == "end_header") return "";
+    if (keyword == "end_header") {
+      for (const Ply_layout::Element& e : layout.elements)
+        if (e.name == "vertex" || e.name == "vertices" || e.name == "face" || e.name == "faces")
+          if (const std::string problem = ply_colour_problem(e); !problem.empty()) return problem;
+      return "";
+    }
     if (keyword == "element") {
       std::size_t items = 0;  // read as CGAL reads it
       if (!(words >> element >> items)) return "an element without its count";
       if (items > bytes) return "element " + element + " of " + std::to_string(items) + " items";
-      layout.elements.push_back({items, {}});
+      layout.elements.push_back({element, items, {}});
     } else if (keyword == "property") {
       if (layout.elements.empty()) return "a property outside any element";
       Ply_layout::Property property;
-      std::string name;
+      std::string& name = property.name;
       words >> property.value_type >> name;
       const bool list = property.value_type == "list";
       if (list) {  // list COUNT_TYPE VALUE_TYPE NAME
@@ -128,10 +165,11 @@ std::string read_ply_header(std::istream& in, std::uintmax_t bytes, Ply_layout& 
       if ((element == "vertex" || element == "vertices") &&
           (name == "x" || name == "y" || name == "z") && !real)
         return "vertex coordinate " + name + " of type " + type;
-      if (element == "halfedge" && (name == "source" || name == "target") &&
-          type != "uint" && type != "uint32")
+      if (element == "halfedge" && (name == "source" || name == "target") && type != "uint" &&
+          type != "uint32")
         return "halfedge " + name + " of type " + type;
-      if (is_ply_type(property.value_type) && (!list || is_ply_type(property.count_type)))
+      // CGAL counts lists in integer types only
+      if (is_ply_type(property.value_type) && (!list || is_ply_integer_type(property.count_type)))
         layout.elements.back().properties.push_back(property);
     }
   }
@@ -182,17 +220,18 @@ bool read_ply_value(std::istream& in, Ply_layout::Format format, const std::stri
 // beyond the file size (every value takes a byte at least), or a body that
 // ends early; empty if neither.
 std::string ply_body_problem(std::istream& in, std::uintmax_t bytes, const Ply_layout& layout) {
-  const std::string truncated = "the body ends before its last element";
+  const std::string truncated = "the body ends early or holds a value that does not parse";
   double count = 1, value = 0;
   for (const Ply_layout::Element& element : layout.elements)
     for (std::size_t item = 0; item < element.items && !element.properties.empty(); ++item)
       for (const Ply_layout::Property& property : element.properties) {
         const bool list = !property.count_type.empty();
-        if (list && !read_ply_value(in, layout.format, property.count_type, count))
-          return truncated;
-        if (!(count >= 0 && count <= double(bytes)))
-          return "a list of " + (std::ostringstream() << std::setprecision(17) << count).str() +
-                 " values";
+        if (list) {
+          if (!read_ply_value(in, layout.format, property.count_type, count)) return truncated;
+          if (!(count >= 0 && count <= double(bytes)))
+            return "a list of " + (std::ostringstream() << std::setprecision(17) << count).str() +
+                   " values";
+        }
         for (std::size_t i = 0; i < (list ? std::size_t(count) : 1); ++i)
           if (!read_ply_value(in, layout.format, property.value_type, value)) return truncated;
       }
@@ -233,31 +272,39 @@ bool off_colour_fits(const std::vector<double>& values, std::size_t first, bool&
   return values.size() >= first + 3;
 }
 
+// What the pre-check of an OFF file found: a problem refuses it; a file
+// CGAL 5.5 would misread the colours or texture coordinates of is read
+// without them (`read_model` keeps neither).
+struct Off_check {
+  std::string problem;
+  bool read_plain = false;
+};
+
 // CGAL 5.5's OFF reader trusts the counts in the file: it allocates the
 // header's vertex and face counts, and each ASCII face's vertex count, before
 // reading what they count, and converts that face count and the face's
 // indices (read as doubles) to size_t unchecked (undefined behaviour for a
 // negative or huge value; a 30-byte file could ask for terabytes). As every
 // vertex, face and index takes a byte at least, counts beyond the file size
-// are refused first. In an ASCII COFF it reads each vertex's and face's
-// colour from the line's values unchecked once one line had a colour (a line
-// without one, or too short, is read beyond its values), and texture
-// coordinates without colours from indices it never set. The lines are
-// found as CGAL's read_OFF() finds them: the vertices one a line, then the
-// faces, the count first (File_scanner_OFF::scan_vertex(), scan_facet()).
-// The problem, or empty.
-std::string off_problem(const std::string& path) {
+// are refused. In an ASCII COFF it reads each vertex's and face's colour from
+// the line's values unchecked once one line had a colour (a line without one,
+// legal for faces, or too short, is read beyond its values), and texture
+// coordinates without colours from indices it never set: such files are read
+// as plain OFF. The lines are found as CGAL's read_OFF() finds them: the
+// vertices one a line, then the faces, the count first
+// (File_scanner_OFF::scan_vertex(), scan_facet()).
+Off_check check_off(const std::string& path) {
   std::error_code ec;
   const double bytes = double(std::filesystem::file_size(path, ec));
   std::ifstream in(path, std::ios::binary);
   CGAL::File_scanner_OFF scanner(in);
-  if (!in) return "";  // CGAL refuses the header itself
+  Off_check check;
+  if (!in) return check;  // CGAL refuses the header itself
   const std::string too_large = "a count larger than the file";
   if (double(scanner.size_of_vertices()) + double(scanner.size_of_facets()) > bytes)
-    return too_large;
-  if (scanner.binary()) return "";  // counts read as int32: no conversion to check
-  if (scanner.has_textures() && !scanner.has_colors())
-    return "texture coordinates without colours, which CGAL 5.5 misreads";
+    return {too_large, false};
+  if (scanner.binary()) return check;  // counts read as int32: no conversion to check
+  check.read_plain = scanner.has_textures() && !scanner.has_colors();
   const std::size_t h = scanner.is_homogeneous() ? 1 : 0;
   const std::size_t first_colour = 3 + h + (scanner.has_normals() ? 3 + h : 0);
   const std::size_t texture = scanner.has_textures() ? 2 + h : 0;
@@ -266,10 +313,10 @@ std::string off_problem(const std::string& path) {
   for (std::size_t i = 0;
        i < scanner.size_of_vertices() && CGAL::skip_comment_OFF(in) && std::getline(in, line);
        ++i) {
+    if (!scanner.has_colors() || check.read_plain) continue;
     std::vector<double> values = off_numbers(line);
     values.resize(values.size() >= texture ? values.size() - texture : 0);  // after the colour
-    if (scanner.has_colors() && !off_colour_fits(values, first_colour, coloured))
-      return "vertex " + std::to_string(i) + " without its colour";
+    check.read_plain = !off_colour_fits(values, first_colour, coloured);
   }
   coloured = false;
   for (std::size_t i = 0;
@@ -277,14 +324,32 @@ std::string off_problem(const std::string& path) {
     const std::vector<double> values = off_numbers(line);
     if (values.empty()) continue;
     const double count = values[0];
-    if (!(count >= 0 && count <= bytes)) return too_large;
+    if (!(count >= 0 && count <= bytes)) return {too_large, false};
     for (std::size_t j = 1; j <= std::size_t(count) && j < values.size(); ++j)
-      if (!(values[j] >= 0 && values[j] <= bytes)) return too_large;
+      if (!(values[j] >= 0 && values[j] <= bytes)) return {too_large, false};
     if (values.size() < std::size_t(count) + 1) continue;  // an index missing: CGAL stops there
-    if (scanner.has_colors() && !off_colour_fits(values, std::size_t(count) + 1, coloured))
-      return "face " + std::to_string(i) + " without its colour";
+    if (scanner.has_colors() && !check.read_plain)
+      check.read_plain = !off_colour_fits(values, std::size_t(count) + 1, coloured);
   }
-  return "";
+  return check;
+}
+
+// The OFF file at `path` read as plain OFF: its header keyword without the
+// colour and texture flags (COFF, STOFF, STCNOFF... become OFF, NOFF), so
+// CGAL ignores the values after the coordinates and after the indices.
+bool read_plain_off(const std::string& path, std::vector<Point>& points,
+                    std::vector<std::vector<std::size_t>>& polygons) {
+  std::ifstream file(path, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  std::size_t at = 0;
+  while (at < text.size() && (std::isspace((unsigned char)text[at]) || text[at] == '#'))
+    at = text[at] == '#' ? text.find('\n', at) : at + 1;  // blanks and comment lines
+  const std::size_t keyword_end = text.find("OFF", std::min(at, text.size()));
+  if (keyword_end == std::string::npos) return false;
+  for (std::size_t k = at; k < keyword_end; ++k)
+    if (text[k] == 'S' || text[k] == 'T' || text[k] == 'C') text[k] = ' ';
+  std::istringstream in(text);
+  return CGAL::IO::read_OFF(in, points, polygons, CGAL::parameters::verbose(false));
 }
 
 }  // namespace
@@ -307,15 +372,20 @@ Polygon_soup read_model(const std::string& path) {
     const std::string problem = ply_problem(path);
     if (!problem.empty()) throw Input_error(path + ": unreadable mesh (PLY: " + problem + ")");
   }
+  bool plain_off = false;
   if (lower_extension(path) == ".off") {
-    const std::string problem = off_problem(path);
-    if (!problem.empty()) throw Input_error(path + ": unreadable mesh (OFF: " + problem + ")");
+    const Off_check check = check_off(path);
+    if (!check.problem.empty())
+      throw Input_error(path + ": unreadable mesh (OFF: " + check.problem + ")");
+    plain_off = check.read_plain;
   }
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> polygons;
   bool ok = false;
   try {
-    ok = CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false));
+    ok = plain_off ? read_plain_off(path, points, polygons)
+                   : CGAL::IO::read_polygon_soup(path, points, polygons,
+                                                 CGAL::parameters::verbose(false));
   } catch (const std::exception& e) {
     throw Input_error(path + ": unreadable mesh (" + e.what() + ")");
   }

@@ -46,10 +46,13 @@ if(DOXYGEN_FOUND)
 endif()
 
 # cmake --install, then an outside project built against the installed tree
+# (not in the sanitizer and fuzzer builds: their flags are not exported)
+if(NOT CAR3_SANITIZE AND NOT CAR3_BUILD_FUZZERS)
 add_test(NAME install_consumer
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.sh ${CMAKE_BINARY_DIR}
     ${CMAKE_CURRENT_BINARY_DIR}/install_consumer ${PROJECT_SOURCE_DIR}/data/barbell.off)
 set_tests_properties(install_consumer PROPERTIES TIMEOUT ${car3_test_timeout})
+endif()
 
 # No fold-over on random scenes: the first 20 seeds (200 in the long run,
 # bench/CMakeLists.txt).

@@ -48,6 +48,9 @@ done
 check "distortion.ply: every triangle" grep -q "element face 6896" rep/distortion.ply
 check "distortion.ply: per-face anisotropy" grep -q "property float naive_anisotropy" rep/distortion.ply
 check "distortion.ply: a model" "$CAR_RESIZE" rep/distortion.ply --analyze --report disrep --quiet
+cp -r rep rep_again
+"$CAR_RESIZE" barbell.off --analyze --report rep_again --quiet
+check "analysis removes a resizing's pictures" test ! -e rep_again/resizing.png -a ! -e rep_again/distortion.ply
 "$CAR_RESIZE" barbell.off -o pcg.off --scale 1.5 1 1 --linear-solver pcg --tets 5000 --report pcgrep --quiet
 check "pcg runs" test $? -eq 0
 check "pcg reported" grep -q '"factorization": "Eigen ConjugateGradient' pcgrep/report.json

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace CAR = CGAL::Content_aware_resizing_3;
 
@@ -63,12 +64,12 @@ TEST(FuzzRegressions, PlyVertexCoordinateOfAnotherTypeIsAnInputError) {
       "0 1 0 0\n1 1 0 0\n0 1 1 0\n3 0 1 2\n");
   EXPECT_THROW(CAR::read_model(path), CAR::Input_error);
   // the same for a halfedge's source or target, read as a uint
-  const std::string halfedge = model_file(
-      "float_halfedge.ply",
-      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-      "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
-      "element halfedge 1\nproperty float source\nproperty uint target\nend_header\n"
-      "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0 1\n");
+  const std::string halfedge =
+      model_file("float_halfedge.ply",
+                 "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                 "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                 "element halfedge 1\nproperty float source\nproperty uint target\nend_header\n"
+                 "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0 1\n");
   EXPECT_THROW(CAR::read_model(halfedge), CAR::Input_error);
 }
 
@@ -120,7 +121,7 @@ TEST(FuzzRegressions, PlyListCountsBeyondTheFileAreInputErrors) {
             ": unreadable mesh (PLY: a list of 4294967295 values)");
   // cut off at a count, or without an end to its header, CGAL reads values it never set
   EXPECT_EQ(refusal(model_file("cut_at_count.ply", binary)),
-            ": unreadable mesh (PLY: the body ends before its last element)");
+            ": unreadable mesh (PLY: the body ends early or holds a value that does not parse)");
   std::string endless = ascii;
   endless.erase(endless.find("end_header"), 11);  // and its newline
   EXPECT_EQ(refusal(model_file("no_end_header.ply", endless)),
@@ -159,37 +160,66 @@ TEST(FuzzRegressions, OffCountsBeyondTheFileAreInputErrors) {
 
 // fuzz_model_reader: in an ASCII COFF, CGAL's OFF scanner reads a vertex's
 // or face's colour beyond the line's values once an earlier line had one
-// (a line without a colour, or too short: here a null vector's data)
-TEST(FuzzRegressions, OffColoursMissingFromALineAreInputErrors) {
-  const auto refusal = [](const std::string& name, const std::string& text) {
+// (a line without a colour, or too short: here a null vector's data), and
+// an STOFF's texture coordinates from indices it never set. Such files are
+// read as plain OFF: their geometry, without colours or textures.
+TEST(FuzzRegressions, OffColoursCgalWouldMisreadAreLeftOut) {
+  // what read_model() made of `text`: its points and faces, or its error
+  const auto outcome = [](const std::string& name, const std::string& text) {
     const std::string path = model_file(name, text);
     try {
-      CAR::read_model(path);
+      const CAR::Polygon_soup soup = CAR::read_model(path);
+      std::ostringstream out;
+      for (const CAR::Vec3& p : soup.points) out << p[0] << ' ' << p[1] << ' ' << p[2] << ", ";
+      for (const auto& f : soup.polygons) out << f.size() << " faces' vertices, ";
+      return out.str();
     } catch (const CAR::Input_error& e) {
       return std::string(e.what()).substr(path.size());
     }
-    return std::string("read");
   };
-  EXPECT_EQ(refusal("found.off", "COFF\n9  4 0?4 0?\x9c\n.`"),
-            ": unreadable mesh (OFF: vertex 0 without its colour)");
+  const std::string triangle = "0 0 0, 1 0 0, 0 1 0, 3 faces' vertices, ";
+  EXPECT_EQ(outcome("found.off", "COFF\n9  4 0?4 0?\x9c\n.`"),
+            ": unreadable mesh (malformed or truncated file)");
   const std::string vertices = "COFF\n3 1 0\n0 0 0 255 0 0\n1 0 0 0 255 0\n";
-  EXPECT_EQ(refusal("vertex_uncoloured.off", vertices + "0 1 0\n3 0 1 2\n"),
-            ": unreadable mesh (OFF: vertex 2 without its colour)");
-  EXPECT_EQ(refusal("vertex_two_values.off", vertices + "0 1 0 7 7\n3 0 1 2\n"),
-            ": unreadable mesh (OFF: vertex 2 without its colour)");
-  EXPECT_EQ(refusal("negative_index.off", vertices + "0 1 0 -4\n3 0 1 2\n"),
-            ": unreadable mesh (OFF: vertex 2 without its colour)");
-  const std::string coloured = vertices + "0 1 0 0 0 255\n";
+  EXPECT_EQ(outcome("vertex_uncoloured.off", vertices + "0 1 0\n3 0 1 2\n"), triangle);
+  EXPECT_EQ(outcome("vertex_two_values.off", vertices + "0 1 0 7 7\n3 0 1 2\n"), triangle);
+  EXPECT_EQ(outcome("negative_index.off", vertices + "0 1 0 -4\n3 0 1 2\n"), triangle);
   EXPECT_EQ(
-      refusal("face_uncoloured.off", "COFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 9\n3 0 2 1\n"),
-      ": unreadable mesh (OFF: face 1 without its colour)");
-  EXPECT_EQ(
-      refusal("texture_only.off", "STOFF\n3 1 0\n0 0 0 0 0\n1 0 0 1 0\n0 1 0 0 1\n3 0 1 2\n"),
-      ": unreadable mesh (OFF: texture coordinates without colours, which CGAL 5.5 misreads)");
-  // colours on every line, or on none, read
-  EXPECT_EQ(refusal("coloured.off", coloured + "3 0 1 2 0.5 0.5 0.5 1\n"), "read");
-  EXPECT_EQ(refusal("indexed.off", "COFF\n3 1 0\n0 0 0 7\n1 0 0 8\n0 1 0 9\n3 0 1 2\n"), "read");
-  EXPECT_EQ(refusal("plain.off", "COFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "read");
+      outcome("face_uncoloured.off", "COFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 9\n3 0 2 1\n"),
+      triangle + "3 faces' vertices, ");
+  EXPECT_EQ(outcome("texture_only.off",
+                    "# textured\nSTOFF\n3 1 0\n0 0 0 0 0\n1 0 0 1 0\n0 1 0 0 1\n3 0 1 2\n"),
+            triangle);
+  // colours on every line, or on none, read as they are
+  EXPECT_EQ(outcome("coloured.off", vertices + "0 1 0 0 0 255\n3 0 1 2 0.5 0.5 0.5 1\n"), triangle);
+  EXPECT_EQ(outcome("indexed.off", "COFF\n3 1 0\n0 0 0 7\n1 0 0 8\n0 1 0 9\n3 0 1 2\n"), triangle);
+  EXPECT_EQ(outcome("plain.off", "COFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), triangle);
+}
+
+// fuzz_model_reader review: a vertex colour of another type than uchar, when
+// CGAL reads the colours as uchar (here red and b are uchar, green a float
+// and g a uchar), was read as one through a null pointer
+TEST(FuzzRegressions, PlyColourOfAnotherTypeIsAnInputError) {
+  const std::string path = model_file(
+      "float_green.ply",
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nproperty uchar red\nproperty float green\nproperty uchar g\n"
+      "property uchar b\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0 1 1 1 1\n1 0 0 1 1 1 1\n0 1 0 1 1 1 1\n3 0 1 2\n");
+  try {
+    CAR::read_model(path);
+    ADD_FAILURE() << "read";
+  } catch (const CAR::Input_error& e) {
+    EXPECT_EQ(std::string(e.what()).substr(path.size()),
+              ": unreadable mesh (PLY: vertex colour green of type float)");
+  }
+  // float colours alone CGAL leaves unread: the model reads
+  std::string floats = std::string("ply\nformat ascii 1.0\nelement vertex 3\n") +
+                       "property float x\nproperty float y\nproperty float z\n" +
+                       "property float red\nproperty float green\nproperty float blue\n" +
+                       "element face 1\nproperty list uchar int vertex_indices\nend_header\n" +
+                       "0 0 0 1 1 1\n1 0 0 1 1 1\n0 1 0 1 1 1\n3 0 1 2\n";
+  EXPECT_EQ(CAR::read_model(model_file("float_colours.ply", floats)).polygons.size(), 1u);
 }
 
 // fuzz_pipeline: a model without an important vertex built CGAL's k-d tree

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <functional>
 #include <numeric>
+#include <thread>
 
 namespace CAR = CGAL::Content_aware_resizing_3;
 
@@ -337,8 +338,11 @@ TEST(MeshSaliency, ProgressReportsEachStageToTheEndAndChangesNothing) {
   const CAR::Mesh_saliency plain = CAR::mesh_saliency(box.points, triangles_of(box));
   CAR::Saliency_options options;
   std::vector<std::pair<std::string, double>> told;
+  const std::thread::id caller = std::this_thread::get_id();
+  bool other_thread = false;  // the callback need not be thread-safe
   options.progress = [&](const std::string& stage, double fraction) {
     told.emplace_back(stage, fraction);
+    other_thread = other_thread || std::this_thread::get_id() != caller;
   };
   const CAR::Mesh_saliency reported = CAR::mesh_saliency(box.points, triangles_of(box), options);
   EXPECT_EQ(reported.saliency, plain.saliency);
@@ -353,4 +357,5 @@ TEST(MeshSaliency, ProgressReportsEachStageToTheEndAndChangesNothing) {
     if (i + 1 == told.size() || told[i + 1].first != told[i].first) EXPECT_EQ(told[i].second, 1);
   }
   EXPECT_EQ(stages, (std::vector<std::string>{"saliency: curvature", "saliency: scales"}));
+  EXPECT_FALSE(other_thread);
 }

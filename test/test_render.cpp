@@ -436,8 +436,10 @@ TEST(ReportPictures, SymmetryPanelsColourEachSideOfAMirror) {
   mirror.support = {0, 1, 2, 3, 4, 5, 6, 7};
   const Image one = CAR::cli::symmetry_picture(points, triangles, {mirror});
   // the left quad's (x < 0) vertices orange, the right's blue, well apart
+  CAR::Symmetry_relation left_mirror = mirror;
+  left_mirror.support = {0, 1, 2, 3};
   const Image left = CAR::cli::symmetry_picture({points.begin(), points.begin() + 4},
-                                                {triangles[0], triangles[1]}, {mirror});
+                                                {triangles[0], triangles[1]}, {left_mirror});
   EXPECT_GT(reddish(left), 1000u);
   EXPECT_EQ(bluish(left), 0u);
   EXPECT_GT(bluish(one), 1000u);
@@ -449,7 +451,7 @@ TEST(ReportPictures, SymmetryPanelsColourEachSideOfAMirror) {
   // no relation: one plain panel, no key
   const Image plain = CAR::cli::symmetry_picture(points, triangles, {});
   EXPECT_EQ(reddish(plain) + bluish(plain), 0u);
-  EXPECT_LT(plain.width, one.width);
+  EXPECT_LT(plain.height, one.height);  // no key
   // at most max_panels panels
   const Image capped =
       CAR::cli::symmetry_picture(points, triangles, {mirror, mirror, mirror}, 2, 2);

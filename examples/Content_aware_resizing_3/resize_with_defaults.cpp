@@ -42,7 +42,10 @@ int main(int argc, char* argv[]) {
     const double asked = scale[a] * (before.max(a) - before.min(a));
     std::cout << "xyz"[a] << " extent " << after.max(a) - after.min(a) << " (asked " << asked
               << ")\n";
-    if (std::abs(after.max(a) - after.min(a) - asked) > 0.01 * asked) return EXIT_FAILURE;
+    if (std::abs(after.max(a) - after.min(a) - asked) > 0.01 * asked) {
+      std::cerr << "Error: the model does not fill the target box" << std::endl;
+      return EXIT_FAILURE;
+    }
   }
   if (!CGAL::IO::write_polygon_mesh(output, mesh, CGAL::parameters::stream_precision(17))) {
     std::cerr << "Error: cannot write " << output << std::endl;

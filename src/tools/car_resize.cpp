@@ -484,12 +484,17 @@ int run(const CAR::cli::Options& o) {
                      .set("saliency", importance.saliency_seconds)
                      .set("vulnerability", importance.vulnerability_seconds)
                      .set("symmetry", symmetry_seconds);
-  // written last, so that a failed run leaves no report; `resized` null for --analyze
+  // written last, so that a failed resizing leaves no report; `resized` null
+  // for --analyze, which removes the resizing pictures of an earlier run
   const auto write_report = [&](const Resized* resized) {
     if (o.report_dir.empty()) return;
     std::error_code ec;  // a folder that cannot be made shows as a file that cannot be written
     std::filesystem::create_directories(o.report_dir, ec);
     const Report_files files(o.report_dir);
+    if (!resized)
+      for (const std::string& stale : {files.resizing_png, files.distortion_png,
+                                       files.distortion_ply, files.protective_mesh_png})
+        std::filesystem::remove(stale, ec);
     const auto fields = analysis_fields(importance);
     CAR::cli::write_fields_ply(files.importance_ply, soup, fields);
     CAR::cli::write_png_file(files.importance_png,

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 #include "render.h"
@@ -150,7 +151,12 @@ void write_fields_ply(const std::string& path, const Polygon_soup& model,
   declare(face_fields);
   out << "end_header\n";
   const auto values = [&](const std::vector<Field>& fields, std::size_t i) {
-    for (const Field& f : fields) out << ' ' << float((*f.values)[i]);
+    // an infinite or undefined value (a collapsed face's anisotropy) as the
+    // largest float, which viewers and CGAL read, unlike "inf" and "nan"
+    for (const Field& f : fields) {
+      const double v = (*f.values)[i];
+      out << ' ' << (std::isfinite(v) ? float(v) : std::numeric_limits<float>::max());
+    }
     if (fields.empty()) return;
     const Rgb c = heat_colour((*fields[0].values)[i] / fields[0].colour_max);
     out << ' ' << int(c[0]) << ' ' << int(c[1]) << ' ' << int(c[2]);

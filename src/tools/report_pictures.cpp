@@ -93,6 +93,7 @@ std::vector<Rgb> relation_colours(const std::vector<Vec3>& input, const Symmetry
   }
   std::vector<Rgb> colours(input.size(), grey);
   for (std::size_t v : r.support) {
+    if (v >= input.size()) continue;  // not a vertex of this model
     const Vec3& p = input[v];
     const double side = normal[0] * p[0] + normal[1] * p[1] + normal[2] * p[2] - offset;
     colours[v] = side > 0 ? blue : orange;
@@ -222,10 +223,10 @@ Image symmetry_picture(const std::vector<Vec3>& model, const Triangles& triangle
                                  panel_width, height));
     return compose_panels(panels, {"input"}, "no symmetry detected or given");
   }
-  std::string heading = "symmetries kept while resizing";
+  std::string heading = "symmetries found or given";
   if (relations.size() > panels.size())
     heading = "the first " + std::to_string(panels.size()) + " of " +
-              std::to_string(relations.size()) + " symmetries kept while resizing";
+              std::to_string(relations.size()) + " symmetries found or given";
   return append_key(compose_panels(panels, titles, heading),
                     {{orange, "one side"}, {blue, "its image"}, {grey, "not related"}});
 }
