@@ -61,6 +61,26 @@ void validate(const std::string& path, const Polygon_soup& soup) {
   if (!some_area) throw Input_error(path + ": every face is degenerate (zero area)");
 }
 
+// The scalar types of CGAL 5.5's PLY reader, the integers first.
+enum class Ply_scalar { unknown, int8, uint8, int16, uint16, int32, uint32, float32, float64 };
+
+// the type of either of its PLY names (char or int8, ...)
+Ply_scalar ply_scalar(const std::string& name) {
+  using S = Ply_scalar;
+  static const std::pair<const char*, S> names[] = {
+      {"char", S::int8},      {"int8", S::int8},       {"uchar", S::uint8},
+      {"uint8", S::uint8},    {"short", S::int16},     {"int16", S::int16},
+      {"ushort", S::uint16},  {"uint16", S::uint16},   {"int", S::int32},
+      {"int32", S::int32},    {"uint", S::uint32},     {"uint32", S::uint32},
+      {"float", S::float32},  {"float32", S::float32}, {"double", S::float64},
+      {"float64", S::float64}};
+  for (const auto& [known, scalar] : names)
+    if (name == known) return scalar;
+  return S::unknown;
+}
+
+bool is_integer(Ply_scalar s) { return s != Ply_scalar::unknown && s <= Ply_scalar::uint32; }
+
 // A PLY body as CGAL 5.5's reader reads it: per element, the item count and
 // the properties it reads, in order (a property of a type it does not know it
 // skips: reads nothing for it).
@@ -70,6 +90,7 @@ struct Ply_layout {
     std::string count_type;  // empty for a scalar
     std::string value_type;
     std::string name;
+    Ply_scalar count = Ply_scalar::unknown, value = Ply_scalar::unknown;  // the types resolved
   };
   struct Element {
     std::string name;
@@ -78,18 +99,6 @@ struct Ply_layout {
   };
   std::vector<Element> elements;
 };
-
-bool is_ply_integer_type(const std::string& type) {
-  for (const char* known : {"char", "int8", "uchar", "uint8", "short", "int16", "ushort", "uint16",
-                            "int", "int32", "uint", "uint32"})
-    if (type == known) return true;
-  return false;
-}
-
-bool is_ply_type(const std::string& type) {
-  return is_ply_integer_type(type) || type == "float" || type == "float32" || type == "double" ||
-         type == "float64";
-}
 
 // CGAL 5.5 reads the colours of a vertex or face element as uchar when it has
 // a uchar red or r, green or g, and blue or b, then looks red, green, blue
@@ -158,18 +167,19 @@ std::string read_ply_header(std::istream& in, std::uintmax_t bytes, Ply_layout& 
         property.count_type = name;
         words >> property.value_type >> name;
       }
+      property.value = ply_scalar(property.value_type);
+      if (list) property.count = ply_scalar(property.count_type);
       const bool real =
-          !list && (property.value_type == "float" || property.value_type == "float32" ||
-                    property.value_type == "double" || property.value_type == "float64");
+          !list && (property.value == Ply_scalar::float32 || property.value == Ply_scalar::float64);
       const std::string type = list ? std::string("list") : property.value_type;
       if ((element == "vertex" || element == "vertices") &&
           (name == "x" || name == "y" || name == "z") && !real)
         return "vertex coordinate " + name + " of type " + type;
-      if (element == "halfedge" && (name == "source" || name == "target") && type != "uint" &&
-          type != "uint32")
+      if (element == "halfedge" && (name == "source" || name == "target") &&
+          (list || property.value != Ply_scalar::uint32))
         return "halfedge " + name + " of type " + type;
       // CGAL counts lists in integer types only
-      if (is_ply_type(property.value_type) && (!list || is_ply_integer_type(property.count_type)))
+      if (property.value != Ply_scalar::unknown && (!list || is_integer(property.count)))
         layout.elements.back().properties.push_back(property);
     }
   }
@@ -201,15 +211,26 @@ bool read_ply_value(std::istream& in, Ply_layout::Format format, double& value) 
   return bool(in);
 }
 
-bool read_ply_value(std::istream& in, Ply_layout::Format format, const std::string& type,
-                    double& value) {
-  if (type == "char" || type == "int8") return read_ply_value<std::int8_t>(in, format, value);
-  if (type == "uchar" || type == "uint8") return read_ply_value<std::uint8_t>(in, format, value);
-  if (type == "short" || type == "int16") return read_ply_value<std::int16_t>(in, format, value);
-  if (type == "ushort" || type == "uint16") return read_ply_value<std::uint16_t>(in, format, value);
-  if (type == "int" || type == "int32") return read_ply_value<std::int32_t>(in, format, value);
-  if (type == "uint" || type == "uint32") return read_ply_value<std::uint32_t>(in, format, value);
-  if (type == "float" || type == "float32") return read_ply_value<float>(in, format, value);
+bool read_ply_value(std::istream& in, Ply_layout::Format format, Ply_scalar type, double& value) {
+  switch (type) {
+    case Ply_scalar::int8:
+      return read_ply_value<std::int8_t>(in, format, value);
+    case Ply_scalar::uint8:
+      return read_ply_value<std::uint8_t>(in, format, value);
+    case Ply_scalar::int16:
+      return read_ply_value<std::int16_t>(in, format, value);
+    case Ply_scalar::uint16:
+      return read_ply_value<std::uint16_t>(in, format, value);
+    case Ply_scalar::int32:
+      return read_ply_value<std::int32_t>(in, format, value);
+    case Ply_scalar::uint32:
+      return read_ply_value<std::uint32_t>(in, format, value);
+    case Ply_scalar::float32:
+      return read_ply_value<float>(in, format, value);
+    case Ply_scalar::float64:
+    case Ply_scalar::unknown:  // not in a layout: read_ply_header() drops such properties
+      break;
+  }
   return read_ply_value<double>(in, format, value);
 }
 
@@ -227,13 +248,13 @@ std::string ply_body_problem(std::istream& in, std::uintmax_t bytes, const Ply_l
       for (const Ply_layout::Property& property : element.properties) {
         const bool list = !property.count_type.empty();
         if (list) {
-          if (!read_ply_value(in, layout.format, property.count_type, count)) return truncated;
+          if (!read_ply_value(in, layout.format, property.count, count)) return truncated;
           if (!(count >= 0 && count <= double(bytes)))
             return "a list of " + (std::ostringstream() << std::setprecision(17) << count).str() +
                    " values";
         }
         for (std::size_t i = 0; i < (list ? std::size_t(count) : 1); ++i)
-          if (!read_ply_value(in, layout.format, property.value_type, value)) return truncated;
+          if (!read_ply_value(in, layout.format, property.value, value)) return truncated;
       }
   return "";
 }
