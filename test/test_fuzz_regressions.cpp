@@ -27,6 +27,20 @@ std::string model_file(const std::string& name, const std::string& text) {
   return path;
 }
 
+// what read_model() made of the file at `path`: its points and faces, or
+// its error message after the path
+std::string outcome(const std::string& path) {
+  try {
+    const CAR::Polygon_soup soup = CAR::read_model(path);
+    std::ostringstream out;
+    for (const CAR::Vec3& p : soup.points) out << p[0] << ' ' << p[1] << ' ' << p[2] << ", ";
+    for (const auto& f : soup.polygons) out << f.size() << " faces' vertices, ";
+    return out.str();
+  } catch (const CAR::Input_error& e) {
+    return std::string(e.what()).substr(path.size());
+  }
+}
+
 // a coarse protective mesh of a model without an important vertex
 CAR::Protective_mesh unimportant_mesh() {
   const CAR::Axis_box box{{{-1, -1, -1}}, {{1, 1, 1}}};
@@ -100,37 +114,29 @@ TEST(FuzzRegressions, PlyListCountsBeyondTheFileAreInputErrors) {
     return std::string(reinterpret_cast<const char*>(values), sizeof values);
   };
   // refused before CGAL reads them: CGAL would allocate first, then fail
-  const auto refusal = [](const std::string& path) {
-    try {
-      CAR::read_model(path);
-    } catch (const CAR::Input_error& e) {
-      return std::string(e.what()).substr(path.size());
-    }
-    return std::string("read");
-  };
   const std::string binary = "ply\nformat binary_little_endian 1.0\n" + header + vertices;
-  EXPECT_EQ(refusal(model_file("huge_list.ply", binary + face(2147483647))),
+  EXPECT_EQ(outcome(model_file("huge_list.ply", binary + face(2147483647))),
             ": unreadable mesh (PLY: a list of 2147483647 values)");
-  EXPECT_EQ(refusal(model_file("negative_list.ply", binary + face(-1))),
+  EXPECT_EQ(outcome(model_file("negative_list.ply", binary + face(-1))),
             ": unreadable mesh (PLY: a list of -1 values)");
   // read as an unsigned count, an ASCII -1 is 2^32 - 1
   std::string unsigned_header = header;
   unsigned_header.replace(unsigned_header.find("list int"), 8, "list uint");
   const std::string ascii = "ply\nformat ascii 1.0\n" + unsigned_header + "0 0 0\n1 0 0\n0 1 0\n";
-  EXPECT_EQ(refusal(model_file("minus_one_list.ply", ascii + "-1 0 1 2\n")),
+  EXPECT_EQ(outcome(model_file("minus_one_list.ply", ascii + "-1 0 1 2\n")),
             ": unreadable mesh (PLY: a list of 4294967295 values)");
   // cut off at a count, or without an end to its header, CGAL reads values it never set
-  EXPECT_EQ(refusal(model_file("cut_at_count.ply", binary)),
+  EXPECT_EQ(outcome(model_file("cut_at_count.ply", binary)),
             ": unreadable mesh (PLY: the body ends early or holds a value that does not parse)");
   std::string endless = ascii;
   endless.erase(endless.find("end_header"), 11);  // and its newline
-  EXPECT_EQ(refusal(model_file("no_end_header.ply", endless)),
+  EXPECT_EQ(outcome(model_file("no_end_header.ply", endless)),
             ": unreadable mesh (PLY: no end_header line)");
   // an element count too large for size_t: CGAL refuses the line, the walk must not
   // count to SIZE_MAX
   std::string overflow = ascii;
   overflow.insert(overflow.find("element face"), "element padding " + std::string(40, '9') + "\n");
-  EXPECT_EQ(refusal(model_file("count_overflow.ply", overflow)),
+  EXPECT_EQ(outcome(model_file("count_overflow.ply", overflow)),
             ": unreadable mesh (PLY: an element without its count)");
   // the same files with the true count read
   EXPECT_EQ(CAR::read_model(model_file("good_binary.ply", binary + face(3))).polygons.size(), 1u);
@@ -164,18 +170,8 @@ TEST(FuzzRegressions, OffCountsBeyondTheFileAreInputErrors) {
 // an STOFF's texture coordinates from indices it never set. Such files are
 // read as plain OFF: their geometry, without colours or textures.
 TEST(FuzzRegressions, OffColoursCgalWouldMisreadAreLeftOut) {
-  // what read_model() made of `text`: its points and faces, or its error
   const auto outcome = [](const std::string& name, const std::string& text) {
-    const std::string path = model_file(name, text);
-    try {
-      const CAR::Polygon_soup soup = CAR::read_model(path);
-      std::ostringstream out;
-      for (const CAR::Vec3& p : soup.points) out << p[0] << ' ' << p[1] << ' ' << p[2] << ", ";
-      for (const auto& f : soup.polygons) out << f.size() << " faces' vertices, ";
-      return out.str();
-    } catch (const CAR::Input_error& e) {
-      return std::string(e.what()).substr(path.size());
-    }
+    return ::outcome(model_file(name, text));
   };
   const std::string triangle = "0 0 0, 1 0 0, 0 1 0, 3 faces' vertices, ";
   EXPECT_EQ(outcome("found.off", "COFF\n9  4 0?4 0?\x9c\n.`"),
@@ -206,13 +202,7 @@ TEST(FuzzRegressions, PlyColourOfAnotherTypeIsAnInputError) {
       "property float z\nproperty uchar red\nproperty float green\nproperty uchar g\n"
       "property uchar b\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
       "0 0 0 1 1 1 1\n1 0 0 1 1 1 1\n0 1 0 1 1 1 1\n3 0 1 2\n");
-  try {
-    CAR::read_model(path);
-    ADD_FAILURE() << "read";
-  } catch (const CAR::Input_error& e) {
-    EXPECT_EQ(std::string(e.what()).substr(path.size()),
-              ": unreadable mesh (PLY: vertex colour green of type float)");
-  }
+  EXPECT_EQ(outcome(path), ": unreadable mesh (PLY: vertex colour green of type float)");
   // float colours alone CGAL leaves unread: the model reads
   std::string floats = std::string("ply\nformat ascii 1.0\nelement vertex 3\n") +
                        "property float x\nproperty float y\nproperty float z\n" +
