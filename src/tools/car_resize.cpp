@@ -538,7 +538,8 @@ int run(const CAR::cli::Options& o) {
   // for the report's picture: later steps deform this mesh further
   const CAR::Protective_mesh rest_mesh =
       o.report_dir.empty() ? CAR::Protective_mesh() : resizer.protective_mesh();
-  const std::vector<double> rest_mesh_importance = resizer.mesh_importance();
+  const std::vector<double> rest_mesh_importance =
+      o.report_dir.empty() ? std::vector<double>() : resizer.mesh_importance();
   const std::vector<CAR::Symmetry_use> symmetry_uses = resizer.symmetry_uses();
   const CAR::Axis_box model_box = resizer.model_box();
 
