@@ -1,5 +1,7 @@
 add_executable(bench_resolve bench_resolve.cpp)
 target_link_libraries(bench_resolve PRIVATE content_aware_resizing_3)
+add_executable(bench_progress_cost bench_progress_cost.cpp)
+target_link_libraries(bench_progress_cost PRIVATE content_aware_resizing_3)
 add_executable(bench_importance bench_importance.cpp)
 target_link_libraries(bench_importance PRIVATE content_aware_resizing_3)
 add_executable(bench_symmetry bench_symmetry.cpp)
