@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -16,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 #include <type_traits>
 
@@ -373,6 +375,119 @@ bool read_plain_off(const std::string& path, std::vector<Point>& points,
   return CGAL::IO::read_OFF(in, points, polygons, CGAL::parameters::verbose(false));
 }
 
+// The plain ASCII OFF most models come as, read with std::from_chars: CGAL's
+// stream reader and the pre-check above took 0.7-1.1 s for a 300k-face
+// model (bench/RESULTS.md). Only files CGAL reads the same way are taken: the
+// keyword OFF alone on its line, then the counts, one vertex of three
+// coordinates a line, one face of its count and indices a line, blank lines
+// between them and nothing after; no comment, colour, normal, sign or
+// non-finite value, and every index in range. Anything else is left to
+// CGAL's reader (nullopt), so its checks and messages stay the reference.
+class Plain_off_reader {
+ public:
+  explicit Plain_off_reader(const std::string& text)
+      : m_at(text.data()), m_end(text.data() + text.size()) {}
+
+  std::optional<Polygon_soup> read() {
+    std::size_t vertices = 0, faces = 0, edges = 0;
+    if (!keyword() || !line_end() || !number(vertices) || !number(faces) || !number(edges) ||
+        !line_end() || vertices == 0 || faces == 0)
+      return std::nullopt;
+    const std::size_t bytes = std::size_t(m_end - m_at);
+    if (vertices > bytes || faces > bytes) return std::nullopt;
+    Polygon_soup soup;
+    soup.points.resize(vertices);
+    for (Vec3& p : soup.points)
+      if (!number(p[0]) || !number(p[1]) || !number(p[2]) || !line_end()) return std::nullopt;
+    soup.polygons.resize(faces);
+    for (std::vector<std::size_t>& polygon : soup.polygons) {
+      std::size_t count = 0;
+      if (!number(count) || count < 3 || count > bytes) return std::nullopt;
+      polygon.resize(count);
+      for (std::size_t& v : polygon)
+        if (!number(v) || v >= vertices) return std::nullopt;
+      if (!line_end()) return std::nullopt;
+    }
+    skip_blanks();
+    if (m_at != m_end) return std::nullopt;
+    return soup;
+  }
+
+ private:
+  static bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+  void skip_blanks() {
+    while (m_at != m_end && (is_blank(*m_at) || *m_at == '\n')) ++m_at;
+  }
+  bool keyword() {
+    skip_blanks();
+    if (m_end - m_at < 3 || std::memcmp(m_at, "OFF", 3) != 0) return false;
+    m_at += 3;
+    return true;
+  }
+  // the end of a line (or of the file) after blanks, and the blank lines after it
+  bool line_end() {
+    while (m_at != m_end && is_blank(*m_at)) ++m_at;
+    if (m_at != m_end && *m_at != '\n') return false;
+    skip_blanks();
+    return true;
+  }
+  // a value on the current line, ended by a blank, a line end or the file's end
+  template <class T>
+  bool number(T& value) {
+    while (m_at != m_end && is_blank(*m_at)) ++m_at;
+    const auto [next, error] = std::from_chars(m_at, m_end, value);
+    if (error != std::errc() || next == m_at ||
+        (next != m_end && !is_blank(*next) && *next != '\n'))
+      return false;
+    m_at = next;
+    if constexpr (std::is_floating_point_v<T>) return std::isfinite(value);
+    return true;
+  }
+
+  const char* m_at;
+  const char* m_end;
+};
+
+std::optional<std::string> file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (!in || ec) return std::nullopt;
+  std::string text(bytes, '\0');
+  if (!in.read(text.data(), std::streamsize(bytes))) return std::nullopt;
+  return text;
+}
+
+// OFF with every coordinate in its shortest form that reads back exactly
+// (std::to_chars), as CGAL writes it otherwise; 4x faster than CGAL's
+// 17-digit stream output, and smaller
+bool write_off(const std::string& path, const Polygon_soup& soup) {
+  std::string text = "OFF\n" + std::to_string(soup.points.size()) + " " +
+                     std::to_string(soup.polygons.size()) + " 0\n";
+  text.reserve(text.size() + 64 * soup.points.size() + 32 * soup.polygons.size());
+  char buffer[32];
+  auto append = [&](auto value, char after) {
+    const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
+    (void)error;  // 32 characters hold any double and any size_t
+    text.append(buffer, end);
+    text.push_back(after);
+  };
+  for (const Vec3& p : soup.points) {
+    append(p[0], ' ');
+    append(p[1], ' ');
+    append(p[2], '\n');
+  }
+  for (const std::vector<std::size_t>& polygon : soup.polygons) {
+    append(polygon.size(), polygon.empty() ? '\n' : ' ');
+    for (std::size_t k = 0; k < polygon.size(); ++k)
+      append(polygon[k], k + 1 == polygon.size() ? '\n' : ' ');
+  }
+  std::ofstream out(path, std::ios::binary);
+  out.write(text.data(), std::streamsize(text.size()));
+  out.close();
+  return !out.fail();
+}
+
 }  // namespace
 
 bool is_supported_model_path(const std::string& path) {
@@ -399,6 +514,11 @@ Polygon_soup read_model(const std::string& path) {
   }
   bool plain_off = false;
   if (lower_extension(path) == ".off") {
+    if (const std::optional<std::string> text = file_text(path))
+      if (std::optional<Polygon_soup> soup = Plain_off_reader(*text).read()) {
+        validate(path, *soup);
+        return std::move(*soup);
+      }
     const Off_check check = check_off(path);
     if (!check.problem.empty())
       throw Input_error(path + ": unreadable mesh (OFF: " + check.problem + ")");
@@ -434,13 +554,17 @@ void write_model(const std::string& path, const Polygon_soup& soup) {
   // same folder, so the final rename is atomic; same extension, so CGAL picks the format
   const fs::path temporary = folder / (".tmp-" + target.stem().string() + "-" +
                                        std::to_string(::getpid()) + target.extension().string());
-  std::vector<Point> points;
-  points.reserve(soup.points.size());
-  for (const Vec3& p : soup.points) points.emplace_back(p[0], p[1], p[2]);
   bool ok = false;
   try {
-    ok = CGAL::IO::write_polygon_soup(temporary.string(), points, soup.polygons,
-                                      CGAL::parameters::stream_precision(17));
+    if (lower_extension(path) == ".off") {
+      ok = write_off(temporary.string(), soup);
+    } else {
+      std::vector<Point> points;
+      points.reserve(soup.points.size());
+      for (const Vec3& p : soup.points) points.emplace_back(p[0], p[1], p[2]);
+      ok = CGAL::IO::write_polygon_soup(temporary.string(), points, soup.polygons,
+                                        CGAL::parameters::stream_precision(17));
+    }
   } catch (const std::exception&) {
     ok = false;
   }

@@ -4,12 +4,17 @@
 #include <CGAL/Content_aware_resizing_3/quality.h>
 #include <CGAL/Content_aware_resizing_3/scene_generator.h>
 #include <CGAL/Content_aware_resizing_3/surface_geometry.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Simple_cartesian.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <random>
 
 namespace CAR = CGAL::Content_aware_resizing_3;
 
@@ -17,6 +22,27 @@ namespace {
 std::string temporary_path(const std::string& name) {
   std::filesystem::create_directories(CAR3_TEST_TMP_DIR);
   return std::string(CAR3_TEST_TMP_DIR) + "/" + name;
+}
+
+// the file as CGAL's own reader gives it, the reference read_model() keeps to
+CAR::Polygon_soup cgal_reading(const std::string& path) {
+  std::vector<CGAL::Simple_cartesian<double>::Point_3> points;
+  CAR::Polygon_soup soup;
+  EXPECT_TRUE(CGAL::IO::read_polygon_soup(path, points, soup.polygons)) << path;
+  for (const auto& p : points) soup.points.push_back({p.x(), p.y(), p.z()});
+  return soup;
+}
+
+// the same points, bit for bit (the sign of a zero too), and the same polygons
+void expect_identical(const CAR::Polygon_soup& a, const CAR::Polygon_soup& b,
+                      const std::string& what) {
+  ASSERT_EQ(a.points.size(), b.points.size()) << what;
+  EXPECT_EQ(a.polygons, b.polygons) << what;
+  for (std::size_t i = 0; i < a.points.size(); ++i)
+    for (int c = 0; c < 3; ++c)
+      ASSERT_TRUE(a.points[i][c] == b.points[i][c] &&
+                  std::signbit(a.points[i][c]) == std::signbit(b.points[i][c]))
+          << what << ": vertex " << i << " coordinate " << c;
 }
 }  // namespace
 
@@ -55,6 +81,74 @@ TEST(ModelIo, EveryFormatRoundTripsVerticesAndFacesExactly) {
     for (std::size_t i = 0; i < back.points.size(); ++i)
       for (int a = 0; a < 3; ++a) EXPECT_EQ(back.points[i][a], scene.soup.points[i][a]) << ext;
   }
+}
+
+// read_model() parses plain ASCII OFF itself and leaves every other file to
+// CGAL: whichever path a file takes, it must read what CGAL reads.
+TEST(ModelIo, OffIsReadExactlyAsCgalReadsIt) {
+  const std::string dense = "12345.678901234567890123 -0.0 4.9406564584124654e-324";
+  const std::vector<std::pair<std::string, std::string>> files{
+      {"plain", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 2 3\n"},
+      {"blank_lines_crlf_tabs",
+       "OFF\r\n\r\n4 2 6\r\n\n0\t0 0\r\n1e0 .5 -2.5e-3\r\n0 1. 0\r\n\n0 0 1\n"
+       "3 0 1 2\r\n3\t0 2 3  \n\n\n"},
+      {"exponents_and_digits", "OFF\n4 1 0\n" + dense + "\n1.7976931348623157e308 1e-300 "
+       "0.1000000000000000055511151231257827\n0 1 0\n2 2 2\n4 0 1 2 3\n"},
+      {"comment", "OFF\n# a comment\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
+      {"face_colour", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 255 0 0\n"},
+      {"plus_sign", "OFF\n3 1 0\n0 0 +1\n1 0 0\n0 1 0\n3 0 1 2\n"},
+      {"counts_beside_keyword", "OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
+      {"colour_keyword", "COFF\n3 1 0\n0 0 0 1 0 0 1\n1 0 0 0 1 0 1\n0 1 0 0 0 1 1\n3 0 1 2\n"},
+      {"quad_and_pentagon",
+       "OFF\n6 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 1.5 0\n-1 0.5 0\n4 0 1 2 3\n5 0 3 4 2 1\n"},
+  };
+  for (const auto& [name, text] : files) {
+    const std::string path = temporary_path("cgal_reads_" + name + ".off");
+    std::ofstream(path, std::ios::binary) << text;
+    expect_identical(CAR::read_model(path), cgal_reading(path), name);
+  }
+  // and real models nobody here made: every OFF file of CGAL's sample data
+  // that read_model() accepts
+  const std::string folder = std::string(CAR3_TEST_TMP_DIR) + "/cgal_data_off";
+  std::filesystem::create_directories(folder);
+  const std::string extract = "tar -xzf '" + std::string(CAR3_CGAL_DATA_ARCHIVE) + "' -C '" +
+                              folder + "' --wildcards 'data/meshes/*.off'";
+  ASSERT_EQ(std::system(extract.c_str()), 0) << "needs libcgal-demo: " << extract;
+  int compared = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder + "/data/meshes")) {
+    const std::string path = entry.path().string();
+    CAR::Polygon_soup ours;
+    try {
+      ours = CAR::read_model(path);
+    } catch (const CAR::Input_error&) {
+      continue;  // refused (degenerate or malformed): no reading to compare
+    }
+    expect_identical(ours, cgal_reading(path), path);
+    ++compared;
+  }
+  EXPECT_GE(compared, 100);
+}
+
+// the OFF writer's shortest forms read back bit for bit, in CGAL's reader too
+TEST(ModelIo, OffCoordinatesReadBackBitForBit) {
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> mantissa(-1, 1);
+  std::uniform_int_distribution<int> exponent(-1070, 1020);
+  CAR::Polygon_soup soup;
+  for (int i = 0; i < 3000; ++i)
+    soup.points.push_back({std::ldexp(mantissa(random), exponent(random)),
+                           mantissa(random), std::ldexp(mantissa(random), exponent(random) / 20)});
+  soup.points.push_back({-0.0, std::numeric_limits<double>::denorm_min(),
+                         std::numeric_limits<double>::max()});
+  soup.points.push_back({0.1, -std::numeric_limits<double>::min(), 1.0 / 3});
+  for (std::size_t i = 0; i + 4 < soup.points.size(); i += 5)
+    soup.polygons.push_back(i % 2 ? std::vector<std::size_t>{i, i + 1, i + 2}
+                                  : std::vector<std::size_t>{i, i + 1, i + 2, i + 3, i + 4});
+  soup.polygons.push_back({0, 1, soup.points.size() - 1});
+  const std::string path = temporary_path("shortest.off");
+  CAR::write_model(path, soup);
+  expect_identical(cgal_reading(path), soup, "CGAL's reader");
+  expect_identical(CAR::read_model(path), soup, "read_model");
 }
 
 TEST(ModelIo, BadFilesAreInputErrors) {

@@ -281,8 +281,11 @@ struct Scene_files {
   CAR::Polygon_soup soup;
   std::vector<std::size_t> first_point{0}, first_polygon{0};
 
-  void add(const CAR::Polygon_soup& part) {
-    CAR::append(soup, part);
+  void add(CAR::Polygon_soup part) {
+    if (soup.points.empty())
+      soup = std::move(part);  // the first (often the only) file: no copy
+    else
+      CAR::append(soup, part);
     first_point.push_back(soup.points.size());
     first_polygon.push_back(soup.polygons.size());
   }
