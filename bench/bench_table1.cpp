@@ -14,13 +14,16 @@
 // every stage against the faces.
 //
 //   bench_table1 [--runs N] [--levels L] [--tets T] [--scale SX SY SZ]
-//                [--arap-max-faces F] [--work DIR] MODEL...
+//                [--arap-max-faces F] [--tets-sweep T1,T2,...] [--work DIR] MODEL...
 //
 // ARAP and the 1-thread runs are only made for models of at most F faces
 // (400000): ARAP's factorisation of a million-vertex Laplacian takes minutes.
 //
-// Printed as Markdown for bench/RESULTS.md; the scaling also as CSV and as a
-// log-log plot, DIR/scaling.csv and DIR/scaling.png. The child modes (`--floor`, `--naive`, `--arap`) are this
+// `--tets-sweep` also runs the first model (unsubdivided) at each tet count.
+//
+// Printed as Markdown for bench/RESULTS.md; the scaling also as CSV and as
+// log-log plots of time and memory, DIR/scaling.csv, DIR/scaling.png (against
+// the faces) and DIR/tets.png (against the tets). The child modes (`--floor`, `--naive`, `--arap`) are this
 // program run by itself.
 #include <CGAL/Content_aware_resizing_3/model_io.h>
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
@@ -296,60 +299,100 @@ void draw_line(CAR::cli::Image& image, double x0, double y0, double x1, double y
   }
 }
 
-// seconds of each stage against the faces on log-log axes, one line per
-// stage and model family, with the slope-1 guide through the first total
-void plot_scaling(const std::string& path, const std::vector<std::string>& names,
-                  const std::vector<std::vector<double>>& faces,
-                  const std::map<std::string, std::vector<std::vector<double>>>& seconds,
-                  const std::vector<std::string>& plotted) {
+// One log-log panel: a line per series and model family (`x[m]`,
+// `y.at(series)[m]`), coloured by series.
+struct Panel {
+  std::string title, unit;
+  std::vector<std::vector<double>> x;
+  std::map<std::string, std::vector<std::vector<double>>> y;
+  std::vector<std::string> plotted;
+};
+
+void draw_panel(CAR::cli::Image& image, int x_offset, int width, const std::string& x_label,
+                const Panel& panel) {
   using CAR::cli::Rgb;
-  const int width = 1100, height = 700, left = 90, right = 260, top = 40, bottom = 70;
-  CAR::cli::Image image(width, height, Rgb{{255, 255, 255}});
-  double fx0 = 1e300, fx1 = 0, sy0 = 1e300, sy1 = 0;
-  for (std::size_t m = 0; m < names.size(); ++m)
-    for (std::size_t k = 0; k < faces[m].size(); ++k) {
-      fx0 = std::min(fx0, faces[m][k]);
-      fx1 = std::max(fx1, faces[m][k]);
-      for (const std::string& s : plotted) {
-        const double v = seconds.at(s)[m][k];
-        if (v > 0) sy0 = std::min(sy0, v), sy1 = std::max(sy1, v);
+  const int height = image.height, left = x_offset + 100, right = x_offset + width - 220;
+  const int top = 40, bottom = 70;
+  double x0 = 1e300, x1 = 0, y0 = 1e300, y1 = 0;
+  for (std::size_t m = 0; m < panel.x.size(); ++m)
+    for (std::size_t k = 0; k < panel.x[m].size(); ++k) {
+      x0 = std::min(x0, panel.x[m][k]);
+      x1 = std::max(x1, panel.x[m][k]);
+      for (const std::string& s : panel.plotted) {
+        const double v = panel.y.at(s)[m][k];
+        if (v > 0) y0 = std::min(y0, v), y1 = std::max(y1, v);
       }
     }
-  const double lx0 = std::floor(std::log10(fx0)), lx1 = std::ceil(std::log10(fx1));
-  const double ly0 = std::floor(std::log10(sy0)), ly1 = std::ceil(std::log10(sy1));
-  auto px = [&](double f) { return left + (std::log10(f) - lx0) / (lx1 - lx0) * (width - left - right); };
-  auto py = [&](double t) {
-    return height - bottom - (std::log10(t) - ly0) / (ly1 - ly0) * (height - top - bottom);
+  const double lx0 = std::floor(std::log10(x0)), lx1 = std::ceil(std::log10(x1));
+  const double ly0 = std::floor(std::log10(y0)), ly1 = std::max(ly0 + 1, std::ceil(std::log10(y1)));
+  auto px = [&](double v) { return left + (std::log10(v) - lx0) / (lx1 - lx0) * (right - left); };
+  auto py = [&](double v) {
+    return height - bottom - (std::log10(v) - ly0) / (ly1 - ly0) * (height - top - bottom);
   };
   const Rgb grey{{200, 200, 200}}, black{{0, 0, 0}};
-  for (double e = lx0; e <= lx1; ++e) {
-    draw_line(image, px(std::pow(10, e)), top, px(std::pow(10, e)), height - bottom, grey);
-    CAR::cli::draw_text(image, int(px(std::pow(10, e))) - 20, height - bottom + 10,
-                        "1e" + std::to_string(int(e)), 2, black);
+  // decades, and for a span of one or two decades the 2 and 5 between them
+  auto ticks = [](double e0, double e1) {
+    std::vector<double> at;
+    for (double e = e0; e <= e1; ++e)
+      for (double f : {1.0, 2.0, 5.0})
+        if ((f == 1 || e1 - e0 <= 2) && e + std::log10(f) <= e1) at.push_back(f * std::pow(10, e));
+    return at;
+  };
+  auto label = [](double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, v >= 1e4 || v < 1e-2 ? "%.0e" : "%g", v);
+    return std::string(text);
+  };
+  for (double v : ticks(lx0, lx1)) {
+    draw_line(image, px(v), top, px(v), height - bottom, grey);
+    CAR::cli::draw_text(image, int(px(v)) - 20, height - bottom + 10, label(v), 2, black);
   }
-  for (double e = ly0; e <= ly1; ++e) {
-    draw_line(image, left, py(std::pow(10, e)), width - right, py(std::pow(10, e)), grey);
-    CAR::cli::draw_text(image, 10, int(py(std::pow(10, e))) - 8, "1e" + std::to_string(int(e)) + " s",
-                        2, black);
+  for (double v : ticks(ly0, ly1)) {
+    draw_line(image, left, py(v), right, py(v), grey);
+    CAR::cli::draw_text(image, x_offset + 8, int(py(v)) - 8, label(v) + " " + panel.unit, 2, black);
   }
-  CAR::cli::draw_text(image, left + 250, height - 30, "faces (log)", 2, black);
-  CAR::cli::draw_text(image, left, 10, "seconds per stage against faces, log-log", 2, black);
+  CAR::cli::draw_text(image, left + 150, height - 30, x_label + " (log)", 2, black);
+  CAR::cli::draw_text(image, left, 10, panel.title, 2, black);
   const std::vector<Rgb> palette{{{214, 39, 40}},  {{31, 119, 180}}, {{44, 160, 44}},
                                  {{255, 127, 14}}, {{148, 103, 189}}, {{140, 86, 75}},
                                  {{227, 119, 194}}, {{127, 127, 127}}, {{188, 189, 34}},
                                  {{23, 190, 207}},  {{0, 0, 0}}};
-  for (std::size_t k = 0; k < plotted.size(); ++k) {
+  for (std::size_t k = 0; k < panel.plotted.size(); ++k) {
     const Rgb colour = palette[k % palette.size()];
-    for (std::size_t m = 0; m < names.size(); ++m)
-      for (std::size_t i = 0; i + 1 < faces[m].size(); ++i) {
-        const double a = seconds.at(plotted[k])[m][i], b = seconds.at(plotted[k])[m][i + 1];
+    const auto& series = panel.y.at(panel.plotted[k]);
+    for (std::size_t m = 0; m < panel.x.size(); ++m)
+      for (std::size_t i = 0; i + 1 < panel.x[m].size(); ++i) {
+        const double a = series[m][i], b = series[m][i + 1];
         if (a > 0 && b > 0)
-          draw_line(image, px(faces[m][i]), py(a), px(faces[m][i + 1]), py(b), colour);
+          draw_line(image, px(panel.x[m][i]), py(a), px(panel.x[m][i + 1]), py(b), colour);
       }
-    image.fill_rectangle(width - right + 20, top + 30 * int(k) + 4, 20, 8, colour);
-    CAR::cli::draw_text(image, width - right + 48, top + 30 * int(k), plotted[k], 2, black);
+    image.fill_rectangle(right + 20, top + 30 * int(k) + 4, 20, 8, colour);
+    CAR::cli::draw_text(image, right + 48, top + 30 * int(k), panel.plotted[k], 2, black);
   }
+}
+
+// the panels side by side, against `x_label`
+void plot_loglog(const std::string& path, const std::string& x_label,
+                 const std::vector<Panel>& panels) {
+  const int panel_width = 1000;
+  CAR::cli::Image image(panel_width * int(panels.size()), 700,
+                        CAR::cli::Rgb{{255, 255, 255}});
+  for (std::size_t k = 0; k < panels.size(); ++k)
+    draw_panel(image, panel_width * int(k), panel_width, x_label, panels[k]);
   CAR::cli::write_png_file(path, image);
+}
+
+// the stages drawn, and the memory panel beside them
+const std::vector<std::string> plotted_stages{"read",     "saliency", "vulnerability", "symmetry",
+                                              "tetmesh",  "transfer", "factor",        "solve",
+                                              "write",    "total"};
+
+std::vector<Panel> time_and_memory(const std::string& against,
+                                   const std::vector<std::vector<double>>& x,
+                                   const std::map<std::string, std::vector<std::vector<double>>>& y) {
+  Panel time{"seconds per stage against " + against + ", log-log", "s", x, y, plotted_stages};
+  Panel memory{"peak memory against " + against + ", log-log", "MB", x, y, {"peak MB"}};
+  return {time, memory};
 }
 
 struct Row {
@@ -358,6 +401,45 @@ struct Row {
   Ours ours, paper, one_thread, cached;
   Peer floor, naive, arap;
 };
+
+// Time and memory against the tets: the first model at each of `counts`,
+// printed as a table with the slopes and plotted to DIR/tets.png.
+void sweep_tets(const std::string& name, const std::string& file, const std::string& out,
+                const CAR::Vec3& scale, const std::vector<std::size_t>& counts, int runs,
+                const std::string& work) {
+  std::printf("\n%s against the tets, stretch %.1f:%.1f:%.1f, medians of %d runs, seconds\n\n"
+              "| --tets | N-T |",
+              name.c_str(), scale[0], scale[1], scale[2], runs);
+  for (const std::string& s : stages) std::printf(" %s |", s.c_str());
+  std::printf(" peak MB | retries |\n|---|---|");
+  for (std::size_t k = 0; k <= stages.size() + 1; ++k) std::printf("---|");
+  std::printf("\n");
+  std::vector<double> tets;
+  std::map<std::string, std::vector<double>> y;
+  for (std::size_t count : counts) {
+    std::cerr << "bench_table1: " << name << " at --tets " << count << "\n";
+    const Ours ours = run_ours(CAR3_CAR_RESIZE, file, out, scale, count, runs, work, {});
+    if (!ours.ok) {
+      std::printf("| %zu | failed |\n", count);
+      continue;
+    }
+    std::printf("| %zu | %.0f |", count, ours.tets);
+    for (const std::string& s : stages)
+      std::printf(" %s |", fixed(ours.stage.at(s), s == "interpolate" ? 4 : 3).c_str());
+    std::printf(" %.0f | %.0f |\n", ours.peak_mb, ours.retries);
+    tets.push_back(ours.tets);
+    for (const std::string& s : stages) y[s].push_back(ours.stage.at(s));
+    y["peak MB"].push_back(ours.peak_mb);
+  }
+  if (tets.size() < 2) return;
+  std::printf("| log-log slope | |");
+  for (const std::string& s : stages) std::printf(" %.2f |", loglog_slope(tets, y[s]));
+  std::printf(" %.2f | |\n", loglog_slope(tets, y["peak MB"]));
+  std::map<std::string, std::vector<std::vector<double>>> family;
+  for (const auto& [series, values] : y) family[series] = {values};
+  plot_loglog(work + "/tets.png", "tets", time_and_memory("tets", {tets}, family));
+  std::printf("\nplot: %s/tets.png\n", work.c_str());
+}
 
 }  // namespace
 
@@ -373,6 +455,7 @@ int main(int argc, char** argv) {
     if (mode == "--arap" && argc == 8) return arap_mode(argv[2], argv[3], scale_at(4), argv[7]);
 
     int runs = 5, levels = 2;
+    std::vector<std::size_t> tets_sweep;
     std::size_t tets = 50000, arap_max_faces = 400000;
     CAR::Vec3 scale{1.5, 1.0, 1.8};  // the paper's largest model (its Fig. 10)
     const CAR::Vec3 second_scale{1.2, 1.3, 1.0};  // the cached run's other target
@@ -385,6 +468,10 @@ int main(int argc, char** argv) {
       else if (a == "--tets" && i + 1 < argc) tets = std::stoul(argv[++i]);
       else if (a == "--arap-max-faces" && i + 1 < argc) arap_max_faces = std::stoul(argv[++i]);
       else if (a == "--work" && i + 1 < argc) work = argv[++i];
+      else if (a == "--tets-sweep" && i + 1 < argc) {
+        std::istringstream list(argv[++i]);
+        for (std::string t; std::getline(list, t, ',');) tets_sweep.push_back(std::stoul(t));
+      }
       else if (a == "--scale" && i + 3 < argc) {
         scale = scale_at(i + 1);
         i += 3;
@@ -397,7 +484,7 @@ int main(int argc, char** argv) {
     }
     if (models.empty()) {
       std::cerr << "usage: bench_table1 [--runs N] [--levels L] [--tets T] [--scale SX SY SZ] "
-                   "[--arap-max-faces F] [--work DIR] MODEL...\n";
+                   "[--arap-max-faces F] [--tets-sweep T1,T2,...] [--work DIR] MODEL...\n";
       return 2;
     }
     std::filesystem::create_directories(work);
@@ -536,9 +623,8 @@ int main(int argc, char** argv) {
     std::printf(" peak MB |\n|---|---|");
     for (std::size_t k = 0; k <= stages.size(); ++k) std::printf("---|");
     std::printf("\n");
-    std::vector<std::string> family_names;
     std::vector<std::vector<double>> family_faces;
-    std::map<std::string, std::vector<std::vector<double>>> family_seconds;
+    std::map<std::string, std::vector<std::vector<double>>> family_values;
     for (std::size_t begin = 0; begin < rows.size(); begin += std::size_t(levels) + 1) {
       std::vector<double> faces, peak;
       std::map<std::string, std::vector<double>> y;
@@ -552,16 +638,17 @@ int main(int argc, char** argv) {
       std::printf("| %s | %.0f-%.0f |", rows[begin].name.c_str(), faces.front(), faces.back());
       for (const std::string& s : stages) std::printf(" %.2f |", loglog_slope(faces, y[s]));
       std::printf(" %.2f |\n", loglog_slope(faces, peak));
-      family_names.push_back(rows[begin].name);
       family_faces.push_back(faces);
-      for (const std::string& s : stages) family_seconds[s].push_back(y[s]);
+      for (const std::string& s : stages) family_values[s].push_back(y[s]);
+      family_values["peak MB"].push_back(peak);
     }
-    if (!family_names.empty()) {
-      plot_scaling(work + "/scaling.png", family_names, family_faces, family_seconds,
-                   {"read", "saliency", "vulnerability", "symmetry", "tetmesh", "transfer",
-                    "factor", "solve", "write", "total"});
+    if (!family_faces.empty()) {
+      plot_loglog(work + "/scaling.png", "faces",
+                  time_and_memory("faces", family_faces, family_values));
       std::printf("\nplot: %s/scaling.png\n", work.c_str());
     }
+    if (!tets_sweep.empty()) sweep_tets(inputs.front().name, inputs.front().file, out, scale,
+                                         tets_sweep, runs, work);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "bench_table1: " << e.what() << "\n";
