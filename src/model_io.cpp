@@ -1,5 +1,6 @@
 // Copyright (c) 2026 The Content_aware_resizing_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Content_aware_resizing_3/internal/plain_off.h>
 #include <CGAL/Content_aware_resizing_3/model_io.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/OFF/File_scanner_OFF.h>
@@ -17,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <type_traits>
@@ -357,13 +359,25 @@ Off_check check_off(const std::string& path) {
   return check;
 }
 
+// the whole file, in one read
+std::optional<std::string> file_text(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (!in || ec) return std::nullopt;
+  std::string text(bytes, '\0');
+  if (!in.read(text.data(), std::streamsize(bytes))) return std::nullopt;
+  return text;
+}
+
 // The OFF file at `path` read as plain OFF: its header keyword without the
 // colour and texture flags (COFF, STOFF, STCNOFF... become OFF, NOFF), so
 // CGAL ignores the values after the coordinates and after the indices.
 bool read_plain_off(const std::string& path, std::vector<Point>& points,
                     std::vector<std::vector<std::size_t>>& polygons) {
-  std::ifstream file(path, std::ios::binary);
-  std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  std::optional<std::string> read = file_text(path);
+  if (!read) return false;
+  std::string& text = *read;
   std::size_t at = 0;
   while (at < text.size() && (std::isspace((unsigned char)text[at]) || text[at] == '#'))
     at = text[at] == '#' ? text.find('\n', at) : at + 1;  // blanks and comment lines
@@ -375,14 +389,10 @@ bool read_plain_off(const std::string& path, std::vector<Point>& points,
   return CGAL::IO::read_OFF(in, points, polygons, CGAL::parameters::verbose(false));
 }
 
-// The plain ASCII OFF most models come as, read with std::from_chars: CGAL's
-// stream reader and the pre-check above took 0.7-1.1 s for a 300k-face
-// model (bench/RESULTS.md). Only files CGAL reads the same way are taken: the
-// keyword OFF alone on its line, then the counts, one vertex of three
-// coordinates a line, one face of its count and indices a line, blank lines
-// between them and nothing after; no comment, colour, normal, sign or
-// non-finite value, and every index in range. Anything else is left to
-// CGAL's reader (nullopt), so its checks and messages stay the reference.
+// internal::read_plain_off_text() with std::from_chars: 0.13 s for a
+// 302k-face model, where CGAL's stream reader and the pre-check above took
+// 0.49 s (bench/RESULTS.md). What it does not take is left to CGAL's
+// reader, so that its checks and messages stay the reference.
 class Plain_off_reader {
  public:
   explicit Plain_off_reader(const std::string& text)
@@ -393,6 +403,8 @@ class Plain_off_reader {
     if (!keyword() || !line_end() || !number(vertices) || !number(faces) || !number(edges) ||
         !line_end() || vertices == 0 || faces == 0)
       return std::nullopt;
+    constexpr std::size_t int_max = std::size_t(std::numeric_limits<int>::max());
+    if (vertices > int_max || faces > int_max || edges > int_max) return std::nullopt;
     const std::size_t bytes = std::size_t(m_end - m_at);
     if (vertices > bytes || faces > bytes) return std::nullopt;
     Polygon_soup soup;
@@ -448,19 +460,9 @@ class Plain_off_reader {
   const char* m_end;
 };
 
-std::optional<std::string> file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
-  if (!in || ec) return std::nullopt;
-  std::string text(bytes, '\0');
-  if (!in.read(text.data(), std::streamsize(bytes))) return std::nullopt;
-  return text;
-}
-
 // OFF with every coordinate in its shortest form that reads back exactly
-// (std::to_chars), as CGAL writes it otherwise; 4x faster than CGAL's
-// 17-digit stream output, and smaller
+// (std::to_chars), laid out as CGAL writes it: 0.10 s for 151k vertices
+// where CGAL's 17-digit stream output took 0.17 s (bench/RESULTS.md)
 bool write_off(const std::string& path, const Polygon_soup& soup) {
   std::string text = "OFF\n" + std::to_string(soup.points.size()) + " " +
                      std::to_string(soup.polygons.size()) + " 0\n";
@@ -490,6 +492,12 @@ bool write_off(const std::string& path, const Polygon_soup& soup) {
 
 }  // namespace
 
+namespace internal {
+std::optional<Polygon_soup> read_plain_off_text(const std::string& text) {
+  return Plain_off_reader(text).read();
+}
+}  // namespace internal
+
 bool is_supported_model_path(const std::string& path) {
   const std::string ext = lower_extension(path);
   return ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".stl";
@@ -515,7 +523,7 @@ Polygon_soup read_model(const std::string& path) {
   bool plain_off = false;
   if (lower_extension(path) == ".off") {
     if (const std::optional<std::string> text = file_text(path))
-      if (std::optional<Polygon_soup> soup = Plain_off_reader(*text).read()) {
+      if (std::optional<Polygon_soup> soup = internal::read_plain_off_text(*text)) {
         validate(path, *soup);
         return std::move(*soup);
       }

@@ -15,17 +15,26 @@
 
 namespace car3_test {
 
+/// extracts the archive's members matching `pattern` (tar wildcards, under
+/// data/meshes/) into the test folder `into` and returns the folder
+/// data/meshes/ they are in (a folder of its own for a test that extracts
+/// many, so that it never rewrites a file another test is reading)
+inline std::string extract_cgal_sample_meshes(const std::string& pattern,
+                                              const std::string& into = "cgal_data") {
+  const std::string folder = std::string(CAR3_TEST_TMP_DIR) + "/" + into;
+  std::filesystem::create_directories(folder);
+  const std::string members = "data/meshes/" + pattern;
+  const std::string command = "tar -xzf '" + std::string(CAR3_CGAL_DATA_ARCHIVE) + "' -C '" +
+                              folder + "' --wildcards '" + members + "'";
+  if (std::system(command.c_str()) != 0)
+    throw std::runtime_error("needs libcgal-demo: cannot extract " + members + " from " +
+                             CAR3_CGAL_DATA_ARCHIVE);
+  return folder + "/data/meshes";
+}
+
 /// the model data/meshes/NAME of the archive, read after extracting it
 inline CGAL::Content_aware_resizing_3::Polygon_soup cgal_sample_model(const std::string& name) {
-  const std::string folder = std::string(CAR3_TEST_TMP_DIR) + "/cgal_data";
-  std::filesystem::create_directories(folder);
-  const std::string member = "data/meshes/" + name;
-  const std::string command =
-      "tar -xzf '" + std::string(CAR3_CGAL_DATA_ARCHIVE) + "' -C '" + folder + "' " + member;
-  if (std::system(command.c_str()) != 0)
-    throw std::runtime_error("needs libcgal-demo: cannot extract " + member + " from " +
-                             CAR3_CGAL_DATA_ARCHIVE);
-  return CGAL::Content_aware_resizing_3::read_model(folder + "/" + member);
+  return CGAL::Content_aware_resizing_3::read_model(extract_cgal_sample_meshes(name) + "/" + name);
 }
 
 }  // namespace car3_test

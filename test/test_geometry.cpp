@@ -1,5 +1,6 @@
 // Copyright (c) 2026 The Content_aware_resizing_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Content_aware_resizing_3/internal/plain_off.h>
 #include <CGAL/Content_aware_resizing_3/model_io.h>
 #include <CGAL/Content_aware_resizing_3/quality.h>
 #include <CGAL/Content_aware_resizing_3/scene_generator.h>
@@ -10,11 +11,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <random>
+#include <tuple>
+
+#include "cgal_sample_data.h"
 
 namespace CAR = CGAL::Content_aware_resizing_3;
 
@@ -84,39 +87,51 @@ TEST(ModelIo, EveryFormatRoundTripsVerticesAndFacesExactly) {
 }
 
 // read_model() parses plain ASCII OFF itself and leaves every other file to
-// CGAL: whichever path a file takes, it must read what CGAL reads.
+// CGAL: whichever path a file takes, it must read what CGAL reads. The bool:
+// whether the fast path takes the file.
 TEST(ModelIo, OffIsReadExactlyAsCgalReadsIt) {
   const std::string dense = "12345.678901234567890123 -0.0 4.9406564584124654e-324";
-  const std::vector<std::pair<std::string, std::string>> files{
-      {"plain", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 2 3\n"},
+  const std::vector<std::tuple<std::string, std::string, bool>> files{
+      {"plain", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 1 2\n3 0 2 3\n", true},
       {"blank_lines_crlf_tabs",
        "OFF\r\n\r\n4 2 6\r\n\n0\t0 0\r\n1e0 .5 -2.5e-3\r\n0 1. 0\r\n\n0 0 1\n"
-       "3 0 1 2\r\n3\t0 2 3  \n\n\n"},
-      {"exponents_and_digits", "OFF\n4 1 0\n" + dense + "\n1.7976931348623157e308 1e-300 "
-       "0.1000000000000000055511151231257827\n0 1 0\n2 2 2\n4 0 1 2 3\n"},
-      {"comment", "OFF\n# a comment\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
-      {"face_colour", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 255 0 0\n"},
-      {"plus_sign", "OFF\n3 1 0\n0 0 +1\n1 0 0\n0 1 0\n3 0 1 2\n"},
-      {"counts_beside_keyword", "OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"},
-      {"colour_keyword", "COFF\n3 1 0\n0 0 0 1 0 0 1\n1 0 0 0 1 0 1\n0 1 0 0 0 1 1\n3 0 1 2\n"},
+       "3 0 1 2\r\n3\t0 2 3  \n\n\n",
+       true},
+      {"exponents_and_digits",
+       "OFF\n4 1 0\n" + dense + "\n1.7976931348623157e308 1e-300 "
+       "0.1000000000000000055511151231257827\n0 1 0\n2 2 2\n4 0 1 2 3",  // no final newline
+       true},
       {"quad_and_pentagon",
-       "OFF\n6 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 1.5 0\n-1 0.5 0\n4 0 1 2 3\n5 0 3 4 2 1\n"},
+       "OFF\n6 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 1.5 0\n-1 0.5 0\n4 0 1 2 3\n5 0 3 4 2 1\n",
+       true},
+      {"comment", "OFF\n# a comment\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", false},
+      {"face_colour", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 255 0 0\n", false},
+      {"plus_sign", "OFF\n3 1 0\n0 0 +1\n1 0 0\n0 1 0\n3 0 1 2\n", false},
+      {"counts_beside_keyword", "OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", false},
+      {"colour_keyword",
+       "COFF\n3 1 0\n0 0 0 1 0 0 1\n1 0 0 0 1 0 1\n0 1 0 0 0 1 1\n3 0 1 2\n", false},
   };
-  for (const auto& [name, text] : files) {
+  for (const auto& [name, text, fast] : files) {
+    EXPECT_EQ(CAR::internal::read_plain_off_text(text).has_value(), fast) << name;
     const std::string path = temporary_path("cgal_reads_" + name + ".off");
     std::ofstream(path, std::ios::binary) << text;
     expect_identical(CAR::read_model(path), cgal_reading(path), name);
   }
-  // and real models nobody here made: every OFF file of CGAL's sample data
-  // that read_model() accepts
-  const std::string folder = std::string(CAR3_TEST_TMP_DIR) + "/cgal_data_off";
-  std::filesystem::create_directories(folder);
-  const std::string extract = "tar -xzf '" + std::string(CAR3_CGAL_DATA_ARCHIVE) + "' -C '" +
-                              folder + "' --wildcards 'data/meshes/*.off'";
-  ASSERT_EQ(std::system(extract.c_str()), 0) << "needs libcgal-demo: " << extract;
-  int compared = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(folder + "/data/meshes")) {
+  // counts CGAL reads into int: larger ones go to its reader, which refuses them
+  const std::string huge_edges = temporary_path("huge_edge_count.off");
+  std::ofstream(huge_edges) << "OFF\n3 1 3000000000\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  EXPECT_THROW(CAR::read_model(huge_edges), CAR::Input_error);
+  // and real models nobody here made: every plain OFF file of CGAL's sample
+  // data that read_model() accepts (CGAL's own reader misreads some COFF
+  // files, which read_model() reads as plain OFF: FuzzRegressions)
+  const std::string folder = car3_test::extract_cgal_sample_meshes("*.off", "cgal_data_off");
+  int compared = 0, fast = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(folder)) {
     const std::string path = entry.path().string();
+    std::ifstream in(path);
+    std::string keyword;
+    while (in >> keyword && keyword[0] == '#') std::getline(in, keyword);
+    if (keyword != "OFF") continue;
     CAR::Polygon_soup ours;
     try {
       ours = CAR::read_model(path);
@@ -125,8 +140,12 @@ TEST(ModelIo, OffIsReadExactlyAsCgalReadsIt) {
     }
     expect_identical(ours, cgal_reading(path), path);
     ++compared;
+    std::ifstream file(path, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    fast += CAR::internal::read_plain_off_text(text).has_value();
   }
   EXPECT_GE(compared, 100);
+  EXPECT_GE(fast, compared / 2);  // the fast path is the common one
 }
 
 // the OFF writer's shortest forms read back bit for bit, in CGAL's reader too

@@ -32,9 +32,10 @@ void check_polygon_soup(const Polygon_soup& soup, const std::string& name);
 /// \ingroup PkgContentAwareResizing3Ref
 /// writes `soup` in the format of the path's extension, atomically: a
 /// temporary file beside the target is renamed over it only once complete,
-/// so a failure never leaves a partial file. Every coordinate reads back
-/// exactly (OFF: in its shortest such form; the others: 17 digits). Throws
-/// `Input_error` if the path is unwritable or its extension unknown.
+/// so a failure never leaves a partial file. Coordinates read back exactly
+/// (OFF in the shortest such form, OBJ and PLY with 17 digits) but in STL,
+/// which stores single precision. Throws `Input_error` if the path is
+/// unwritable or its extension unknown.
 void write_model(const std::string& path, const Polygon_soup& soup);
 
 /// \ingroup PkgContentAwareResizing3Ref
