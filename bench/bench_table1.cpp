@@ -37,7 +37,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -273,6 +275,13 @@ std::string fixed(double v, int digits = 2) {
   return buffer;
 }
 
+// a table row's cells from the stages on: every stage, the peak memory, the retries
+void print_stage_cells(const Ours& ours) {
+  for (const std::string& s : stages)
+    std::printf(" %s |", fixed(ours.stage.at(s), s == "interpolate" ? 4 : 3).c_str());
+  std::printf(" %.0f | %.0f |\n", ours.peak_mb, ours.retries);
+}
+
 // least-squares slope of log y against log x
 double loglog_slope(const std::vector<double>& x, const std::vector<double>& y) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
@@ -313,17 +322,21 @@ void draw_panel(CAR::cli::Image& image, int x_offset, int width, const std::stri
   using CAR::cli::Rgb;
   const int height = image.height, left = x_offset + 100, right = x_offset + width - 220;
   const int top = 40, bottom = 70;
+  // the ranges of the points a log axis can show (positive and finite)
+  auto shown = [](double v) { return v > 0 && std::isfinite(v); };
   double x0 = 1e300, x1 = 0, y0 = 1e300, y1 = 0;
   for (std::size_t m = 0; m < panel.x.size(); ++m)
     for (std::size_t k = 0; k < panel.x[m].size(); ++k) {
+      if (!shown(panel.x[m][k])) continue;
       x0 = std::min(x0, panel.x[m][k]);
       x1 = std::max(x1, panel.x[m][k]);
       for (const std::string& s : panel.plotted) {
         const double v = panel.y.at(s)[m][k];
-        if (v > 0) y0 = std::min(y0, v), y1 = std::max(y1, v);
+        if (shown(v)) y0 = std::min(y0, v), y1 = std::max(y1, v);
       }
     }
-  const double lx0 = std::floor(std::log10(x0)), lx1 = std::ceil(std::log10(x1));
+  if (x0 > x1 || y0 > y1) return;  // nothing to draw
+  const double lx0 = std::floor(std::log10(x0)), lx1 = std::max(lx0 + 1, std::ceil(std::log10(x1)));
   const double ly0 = std::floor(std::log10(y0)), ly1 = std::max(ly0 + 1, std::ceil(std::log10(y1)));
   auto px = [&](double v) { return left + (std::log10(v) - lx0) / (lx1 - lx0) * (right - left); };
   auto py = [&](double v) {
@@ -363,7 +376,7 @@ void draw_panel(CAR::cli::Image& image, int x_offset, int width, const std::stri
     for (std::size_t m = 0; m < panel.x.size(); ++m)
       for (std::size_t i = 0; i + 1 < panel.x[m].size(); ++i) {
         const double a = series[m][i], b = series[m][i + 1];
-        if (a > 0 && b > 0)
+        if (shown(a) && shown(b) && shown(panel.x[m][i]) && shown(panel.x[m][i + 1]))
           draw_line(image, px(panel.x[m][i]), py(a), px(panel.x[m][i + 1]), py(b), colour);
       }
     image.fill_rectangle(right + 20, top + 30 * int(k) + 4, 20, 8, colour);
@@ -424,9 +437,7 @@ void sweep_tets(const std::string& name, const std::string& file, const std::str
       continue;
     }
     std::printf("| %zu | %.0f |", count, ours.tets);
-    for (const std::string& s : stages)
-      std::printf(" %s |", fixed(ours.stage.at(s), s == "interpolate" ? 4 : 3).c_str());
-    std::printf(" %.0f | %.0f |\n", ours.peak_mb, ours.retries);
+    print_stage_cells(ours);
     tets.push_back(ours.tets);
     for (const std::string& s : stages) y[s].push_back(ours.stage.at(s));
     y["peak MB"].push_back(ours.peak_mb);
@@ -470,7 +481,16 @@ int main(int argc, char** argv) {
       else if (a == "--work" && i + 1 < argc) work = argv[++i];
       else if (a == "--tets-sweep" && i + 1 < argc) {
         std::istringstream list(argv[++i]);
-        for (std::string t; std::getline(list, t, ',');) tets_sweep.push_back(std::stoul(t));
+        for (std::string t; std::getline(list, t, ',');) {
+          std::size_t count = 0;
+          const auto [end, error] = std::from_chars(t.data(), t.data() + t.size(), count);
+          if (error != std::errc() || end != t.data() + t.size() || count < 100 ||
+              std::find(tets_sweep.begin(), tets_sweep.end(), count) != tets_sweep.end()) {
+            std::cerr << "bench_table1: --tets-sweep: distinct counts of at least 100 expected\n";
+            return 2;
+          }
+          tets_sweep.push_back(count);
+        }
       }
       else if (a == "--scale" && i + 3 < argc) {
         scale = scale_at(i + 1);
@@ -563,9 +583,7 @@ int main(int argc, char** argv) {
       std::printf("| %s | %zu | %.0f | %s | %s | %s |", r.name.c_str(), r.faces, r.ours.tets,
                   fixed(s.at("init")).c_str(), fixed(s.at("solve"), 3).c_str(),
                   fixed(s.at("interpolate"), 4).c_str());
-      for (const std::string& stage : stages)
-        std::printf(" %s |", fixed(s.at(stage), stage == "interpolate" ? 4 : 3).c_str());
-      std::printf(" %.0f | %.0f |\n", r.ours.peak_mb, r.ours.retries);
+      print_stage_cells(r.ours);
     }
 
     std::printf("\nthe peers, wall seconds of the whole process (peak MB); cached: another "
