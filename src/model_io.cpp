@@ -464,15 +464,23 @@ class Plain_off_reader {
 // (std::to_chars), laid out as CGAL writes it: 0.10 s for 151k vertices
 // where CGAL's 17-digit stream output took 0.17 s (bench/RESULTS.md)
 bool write_off(const std::string& path, const Polygon_soup& soup) {
+  std::ofstream out(path, std::ios::binary);
+  // written in pieces: one string of the whole file (60 MB at 1.2M faces)
+  // cost more in page faults than the formatting
+  constexpr std::size_t piece = 1 << 20;
   std::string text = "OFF\n" + std::to_string(soup.points.size()) + " " +
                      std::to_string(soup.polygons.size()) + " 0\n";
-  text.reserve(text.size() + 64 * soup.points.size() + 32 * soup.polygons.size());
+  text.reserve(piece + 64);
   char buffer[32];
   auto append = [&](auto value, char after) {
     const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
     (void)error;  // 32 characters hold any double and any size_t
     text.append(buffer, end);
     text.push_back(after);
+    if (text.size() >= piece) {
+      out.write(text.data(), std::streamsize(text.size()));
+      text.clear();
+    }
   };
   for (const Vec3& p : soup.points) {
     append(p[0], ' ');
@@ -484,7 +492,6 @@ bool write_off(const std::string& path, const Polygon_soup& soup) {
     for (std::size_t k = 0; k < polygon.size(); ++k)
       append(polygon[k], k + 1 == polygon.size() ? '\n' : ' ');
   }
-  std::ofstream out(path, std::ios::binary);
   out.write(text.data(), std::streamsize(text.size()));
   out.close();
   return !out.fail();
