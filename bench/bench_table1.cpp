@@ -395,11 +395,12 @@ void plot_loglog(const std::string& path, const std::string& x_label,
   CAR::cli::write_png_file(path, image);
 }
 
-// the stages drawn, and the memory panel beside them
+// the stages a time panel draws
 const std::vector<std::string> plotted_stages{"read",     "saliency", "vulnerability", "symmetry",
                                               "tetmesh",  "transfer", "factor",        "solve",
                                               "write",    "total"};
 
+// seconds per stage, and beside them the peak memory, against `against`
 std::vector<Panel> time_and_memory(const std::string& against,
                                    const std::vector<std::vector<double>>& x,
                                    const std::map<std::string, std::vector<std::vector<double>>>& y) {

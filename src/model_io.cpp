@@ -389,9 +389,9 @@ bool read_plain_off(const std::string& path, std::vector<Point>& points,
   return CGAL::IO::read_OFF(in, points, polygons, CGAL::parameters::verbose(false));
 }
 
-// internal::read_plain_off_text() with std::from_chars: 0.13 s for a
+// internal::read_plain_off_text() with std::from_chars: 0.20 s for a
 // 302k-face model, where CGAL's stream reader and the pre-check above took
-// 0.49 s (bench/RESULTS.md). What it does not take is left to CGAL's
+// 0.59 s (bench/RESULTS.md). What it does not take is left to CGAL's
 // reader, so that its checks and messages stay the reference.
 class Plain_off_reader {
  public:
@@ -461,8 +461,8 @@ class Plain_off_reader {
 };
 
 // OFF with every coordinate in its shortest form that reads back exactly
-// (std::to_chars), laid out as CGAL writes it: 0.10 s for 151k vertices
-// where CGAL's 17-digit stream output took 0.17 s (bench/RESULTS.md)
+// (std::to_chars): 0.24 s for 603k vertices, where CGAL's 17-digit stream
+// output took 0.78 s (bench/RESULTS.md)
 bool write_off(const std::string& path, const Polygon_soup& soup) {
   std::ofstream out(path, std::ios::binary);
   // written in pieces: one string of the whole file (60 MB at 1.2M faces)

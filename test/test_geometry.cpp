@@ -148,13 +148,14 @@ TEST(ModelIo, OffIsReadExactlyAsCgalReadsIt) {
   EXPECT_GE(fast, compared / 2);  // the fast path is the common one
 }
 
-// the OFF writer's shortest forms read back bit for bit, in CGAL's reader too
+// the OFF writer's shortest forms read back bit for bit, in CGAL's reader
+// too; 50k points make a file of several of the pieces it writes in
 TEST(ModelIo, OffCoordinatesReadBackBitForBit) {
   std::mt19937_64 random(7);
   std::uniform_real_distribution<double> mantissa(-1, 1);
   std::uniform_int_distribution<int> exponent(-1070, 1020);
   CAR::Polygon_soup soup;
-  for (int i = 0; i < 3000; ++i)
+  for (int i = 0; i < 50000; ++i)
     soup.points.push_back({std::ldexp(mantissa(random), exponent(random)),
                            mantissa(random), std::ldexp(mantissa(random), exponent(random) / 20)});
   soup.points.push_back({-0.0, std::numeric_limits<double>::denorm_min(),
@@ -166,6 +167,7 @@ TEST(ModelIo, OffCoordinatesReadBackBitForBit) {
   soup.polygons.push_back({0, 1, soup.points.size() - 1});
   const std::string path = temporary_path("shortest.off");
   CAR::write_model(path, soup);
+  ASSERT_GT(std::filesystem::file_size(path), 3u << 20);
   expect_identical(cgal_reading(path), soup, "CGAL's reader");
   expect_identical(CAR::read_model(path), soup, "read_model");
 }
