@@ -1,6 +1,7 @@
 // Copyright (c) 2026 The Content_aware_resizing_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <CGAL/Content_aware_resizing_3/internal/plain_off.h>
+#include <CGAL/Content_aware_resizing_3/internal/whole_file.h>
 #include <CGAL/Content_aware_resizing_3/model_io.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/OFF/File_scanner_OFF.h>
@@ -359,23 +360,12 @@ Off_check check_off(const std::string& path) {
   return check;
 }
 
-// the whole file, in one read
-std::optional<std::string> file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::error_code ec;
-  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
-  if (!in || ec) return std::nullopt;
-  std::string text(bytes, '\0');
-  if (!in.read(text.data(), std::streamsize(bytes))) return std::nullopt;
-  return text;
-}
-
 // The OFF file at `path` read as plain OFF: its header keyword without the
 // colour and texture flags (COFF, STOFF, STCNOFF... become OFF, NOFF), so
 // CGAL ignores the values after the coordinates and after the indices.
 bool read_plain_off(const std::string& path, std::vector<Point>& points,
                     std::vector<std::vector<std::size_t>>& polygons) {
-  std::optional<std::string> read = file_text(path);
+  std::optional<std::string> read = internal::read_whole_file(path);
   if (!read) return false;
   std::string& text = *read;
   std::size_t at = 0;
@@ -503,6 +493,19 @@ namespace internal {
 std::optional<Polygon_soup> read_plain_off_text(const std::string& text) {
   return Plain_off_reader(text).read();
 }
+
+std::optional<std::string> read_whole_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return std::nullopt;
+  const std::streamoff size = in.tellg();
+  if (size < 0) return std::nullopt;
+  std::string bytes(std::size_t(size), '\0');
+  in.seekg(0);
+  if (!in.read(bytes.data(), std::streamsize(bytes.size()))) return std::nullopt;
+  return bytes;
+}
 }  // namespace internal
 
 bool is_supported_model_path(const std::string& path) {
@@ -529,7 +532,7 @@ Polygon_soup read_model(const std::string& path) {
   }
   bool plain_off = false;
   if (lower_extension(path) == ".off") {
-    if (const std::optional<std::string> text = file_text(path))
+    if (const std::optional<std::string> text = internal::read_whole_file(path))
       if (std::optional<Polygon_soup> soup = internal::read_plain_off_text(*text)) {
         validate(path, *soup);
         return std::move(*soup);

@@ -124,7 +124,6 @@ class Surface {
 
   struct Closest {
     Vector point, normal;
-    double distance;
     std::size_t face;
   };
   /// the closest surface point to `x` if it lies within `radius`
@@ -133,9 +132,8 @@ class Surface {
     const auto hit = m_tree.closest_point_and_primitive(query);
     const Vector c(hit.first.x(), hit.first.y(), hit.first.z());
     const std::size_t f = m_face[std::size_t(hit.second - m_triangles.begin())];
-    const double distance = (c - x).norm();
-    if (distance > radius) return std::nullopt;
-    return Closest{c, vec(geometry.face_normals[f]), distance, f};
+    if ((c - x).norm() > radius) return std::nullopt;
+    return Closest{c, vec(geometry.face_normals[f]), f};
   }
   /// barycentric weights of `x`, a point of face `f`
   std::array<double, 3> weights_in(std::size_t f, const Vector& x) const {

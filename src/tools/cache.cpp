@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cache.h"
 
+#include <CGAL/Content_aware_resizing_3/internal/whole_file.h>
 #include <CGAL/Content_aware_resizing_3/version.h>
 #include <CGAL/version.h>
 
@@ -65,23 +66,8 @@ class Hash64 {
   std::uint64_t m_hash = 0x9e3779b97f4a7c15ULL;
 };
 
-// the whole file, or nothing if it is not a regular file that can be read
-// (a FIFO would block)
-std::optional<std::string> read_file(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) return std::nullopt;
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) return std::nullopt;
-  const std::streamoff size = in.tellg();
-  if (size < 0) return std::nullopt;
-  std::string bytes(std::size_t(size), '\0');
-  in.seekg(0);
-  if (!in.read(bytes.data(), std::streamsize(bytes.size()))) return std::nullopt;
-  return bytes;
-}
-
 std::string file_contents(const std::string& path) {
-  std::optional<std::string> bytes = read_file(path);
+  std::optional<std::string> bytes = internal::read_whole_file(path);
   if (!bytes) throw Input_error(path + ": cannot be read");
   return std::move(*bytes);
 }
@@ -239,7 +225,7 @@ std::string cache_path(const std::string& dir, const std::vector<std::string>& a
 }
 
 std::optional<Cached_run> load_cached_run(const std::string& path, std::size_t inputs) {
-  std::optional<std::string> bytes = read_file(path);
+  std::optional<std::string> bytes = internal::read_whole_file(path);
   // the header, the payload and the payload's hash: a damaged file is a miss
   if (!bytes || bytes->size() < sizeof magic + 8 ||
       std::memcmp(bytes->data(), magic, sizeof magic) != 0)
