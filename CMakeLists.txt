@@ -57,6 +57,7 @@ add_library(content_aware_resizing_3
   src/embedding.cpp
   src/importance_transfer.cpp
   src/resizing_solver.cpp
+  src/fold_repair.cpp
   src/sparse_spd_solver.cpp
   src/quality.cpp
   src/symmetry.cpp

@@ -17,6 +17,7 @@
 // WORK_DIR (default random_folds/), and exits 1 if any case failed. The
 // test suite runs 20 seeds, `cmake --build build --target long` 200.
 #include <CGAL/Content_aware_resizing_3/model_io.h>
+#include <CGAL/Content_aware_resizing_3/model_resizer.h>
 #include <CGAL/Content_aware_resizing_3/quality.h>
 #include <CGAL/Content_aware_resizing_3/scene_generator.h>
 
@@ -24,6 +25,7 @@
 #include <spawn.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -151,6 +153,7 @@ enum class Outcome { success, clean_failure, failure };
 struct Case_result {
   Outcome outcome = Outcome::failure;
   std::string detail;
+  bool extent_missed = false;  // a success whose extent is off by more than the tolerance
 };
 
 // Runs car_resize on the case in `dir`, as a user would, and judges it.
@@ -197,9 +200,13 @@ Case_result resize_case(const Random_case& c, const fs::path& dir) {
       CAR::flipped_faces(CAR::naive_scaling(c.scene.soup.points, c.scale), result,
                          CAR::triangulate_polygons(c.scene.soup).triangles);
   std::ostringstream detail;
+  const CAR::Vec3 extent = CAR::extent_error(
+      result, CAR::bounding_box(c.scene.soup.points).scaled(c.scale));
+  const double worst = std::max({extent[0], extent[1], extent[2]});
   detail << json_number(json, "tets") << " tets, retries " << json_number(json, "retries")
-         << ", " << inverted << " inverted, " << flipped << " flipped";
-  return {inverted == 0 && flipped == 0 ? Outcome::success : Outcome::failure, detail.str()};
+         << ", " << inverted << " inverted, " << flipped << " flipped, extent error " << worst;
+  return {inverted == 0 && flipped == 0 ? Outcome::success : Outcome::failure, detail.str(),
+          worst > CAR::Resizing_options().extent_tolerance};
 }
 
 }  // namespace
@@ -214,6 +221,7 @@ int main(int argc, char** argv) {
   const fs::path work = argc > 3 ? argv[3] : "random_folds";
   const char* outcome_name[] = {"success", "clean failure", "FAILURE"};
   std::vector<int> counts(3, 0);
+  int extent_missed = 0;
   std::vector<std::string> seeds(3);
   std::vector<double> seconds;
   for (std::uint64_t seed = first; seed < first + std::uint64_t(cases); ++seed) {
@@ -231,15 +239,16 @@ int main(int argc, char** argv) {
                 outcome_name[int(r.outcome)], r.detail.c_str(), seconds.back());
     std::fflush(stdout);
     ++counts[int(r.outcome)];
+    extent_missed += r.extent_missed;
     seeds[int(r.outcome)] += " " + std::to_string(seed);
     if (r.outcome == Outcome::success) fs::remove_all(dir);
   }
   std::printf(
-      "\n| cases | successes | clean failures | failures | median s per case |\n"
-      "|---|---|---|---|---|\n| %d | %d | %d | %d | %.1f |\n\n"
+      "\n| cases | successes | of them, extent missed | clean failures | failures | median s "
+      "per case |\n|---|---|---|---|---|---|\n| %d | %d | %d | %d | %d | %.1f |\n\n"
       "clean failures (exit 1, nothing written):%s\nfailures:%s\n",
-      cases, counts[0], counts[1], counts[2], car3_bench::median(seconds), seeds[1].c_str(),
-      seeds[2].c_str());
+      cases, counts[0], extent_missed, counts[1], counts[2], car3_bench::median(seconds),
+      seeds[1].c_str(), seeds[2].c_str());
   if (counts[2] > 0)
     std::printf("replay one: bench_random_folds 1 SEED (files and command.txt in %s)\n",
                 work.c_str());

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <CGAL/Content_aware_resizing_3/internal/eigen_conversions.h>
 #include <CGAL/Content_aware_resizing_3/internal/used_vertices.h>
+#include <CGAL/Content_aware_resizing_3/fold_repair.h>
 #include <CGAL/Content_aware_resizing_3/importance_transfer.h>
 #include <CGAL/Content_aware_resizing_3/mean_value_interpolation.h>
 #include <CGAL/Content_aware_resizing_3/model_resizer.h>
@@ -517,6 +518,26 @@ struct Model_resizer::Impl {
       if (!targeted[t[0]] && !targeted[t[1]] && !targeted[t[2]]) guarded.push_back(t);
     return guarded;
   }
+  // A linear solve at full contrast turns over a few free tetrahedra beside
+  // the stiff ones on fine meshes (bench/RESULTS.md, "Why the finer meshes
+  // fold"); moving their vertices puts them right at a fraction of the cost
+  // of a retry, whose lower contrast also protects less.
+  void repair(Resizing_result& r) const {
+    r.repaired_vertices = 0;
+    if (!options.repair_folds || r.mesh.inverted_tets == 0) return;
+    const auto t0 = std::chrono::steady_clock::now();
+    const Fold_repair_result repair = repair_folds(mesh, r.mesh.positions);
+    if (repair.repaired) {
+      log("fold repair: " + std::to_string(repair.inverted_before) +
+          " inverted tetrahedra put right by moving " + std::to_string(repair.moved_vertices) +
+          " vertices");
+      r.repaired_vertices = repair.moved_vertices;
+      const std::vector<double> dets = deformation_determinants(mesh, r.mesh.positions);
+      r.mesh.min_det_J = *std::min_element(dets.begin(), dets.end());
+      r.mesh.inverted_tets = 0;
+    }
+    r.mesh.solve_seconds += seconds_since(t0);
+  }
   static bool folded(const Resizing_result& r) {
     return r.mesh.inverted_tets > 0 || r.flipped_faces > 0;
   }
@@ -993,10 +1014,19 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
   // the iterated solve the corrections rescale (`Resizing_solver::rescaled`)
   std::optional<Solve_result> iterated;
   enum class Kind { first_step, full, rescale };
+  const Solver_options& schedule = solver.options();
+  const bool is_iterated =
+      schedule.energy == Energy::similarity && (schedule.iterations > 1 || schedule.steps > 1);
+  // whether the model follows the box at all: a stiff model that barely
+  // does (bunny00 at contrast 1000: 0.04 of the box's stretch in x, so a
+  // box 14 times wider) is left to a retry at a lower contrast
+  bool reachable = true;
   auto solve_at = [&](const Vec3& box_scale, Kind kind, const std::optional<Sample>& previous,
                       Vec3& next) {
     r.mesh = kind == Kind::rescale ? solver.rescaled(*iterated, box_scale)
                                    : solver.solve(box_scale, motions, kind == Kind::first_step);
+    if (kind == Kind::full && is_iterated) iterated = r.mesh;  // rescaled as solved, unrepaired
+    repair(r);
     solve_seconds += r.mesh.solve_seconds;
     linear_iterations += r.mesh.linear_iterations;
     r.mesh.solve_seconds = solve_seconds;  // all the solves this target took
@@ -1023,9 +1053,13 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
       double slope = rest_extent.extent(a);
       if (previous && box_scale[a] != previous->box_scale[a])
         slope = (got.extent(a) - previous->extent[a]) / (box_scale[a] - previous->box_scale[a]);
-      if (!(slope > 0.05 * rest_extent.extent(a))) slope = rest_extent.extent(a);
+      if (!(slope > 0.05 * rest_extent.extent(a))) {
+        reachable = false;
+        slope = rest_extent.extent(a);
+      }
       next[a] = std::max(box_scale[a] + (wanted - got.extent(a)) / slope, 0.05 * scale[a]);
     }
+    r.extent_met = converged;
     return converged;
   };
 
@@ -1036,12 +1070,13 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
   // then solved iterated once, and then corrected by rescaling that solve's
   // last global step, which is linear in the box (a turned region's target
   // on the barbell's 46k tets: 48 -> 17 ms; bench/RESULTS.md)
-  const Solver_options& schedule = solver.options();
-  const bool is_iterated =
-      schedule.energy == Energy::similarity && (schedule.iterations > 1 || schedule.steps > 1);
+  // the first global step at the corrected box, should the iterations fold
+  std::optional<Resizing_result> first_step_met;
   if (is_iterated) {
     for (int it = 0; it < options.extent_iterations; ++it) {
-      if (solve_at(box_scale, Kind::first_step, previous, next) || folded(r)) break;
+      const bool met = solve_at(box_scale, Kind::first_step, previous, next);
+      if (met && !folded(r)) first_step_met = r;
+      if (met || folded(r) || !reachable) break;
       previous = Sample{box_scale, extent};
       box_scale = next;
     }
@@ -1050,12 +1085,21 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
   for (int it = 0; it < options.extent_iterations; ++it) {
     const bool converged =
         solve_at(box_scale, it > 0 && is_iterated ? Kind::rescale : Kind::full, previous, next);
-    if (it == 0 && is_iterated) iterated = r.mesh;
     if (folded(r) && it > 0) break;  // `last_valid` is the last fold-free one
-    if (converged || folded(r) || it + 1 == options.extent_iterations) break;
+    if (converged || folded(r) || !reachable || it + 1 == options.extent_iterations) break;
     previous = Sample{box_scale, extent};
     box_scale = next;
     last_valid = std::move(r);  // its vectors are replaced by the next solve
+  }
+  if (folded(r) && first_step_met) {
+    // iterations that fold beyond repair are not taken: the attempt ends
+    // at its first iterate (bunny00 Loop 1 at contrast 100 and 2 steps: 214
+    // tetrahedra turned over, its first step none that a repair left)
+    log("the iterations fold: the first global step is the result");
+    first_step_met->solves = r.solves;
+    first_step_met->mesh.solve_seconds = r.mesh.solve_seconds;
+    first_step_met->mesh.linear_iterations = r.mesh.linear_iterations;
+    return std::move(*first_step_met);
   }
   return r;
 }
@@ -1068,11 +1112,16 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
   Resizing_result result = m.solve_to_extent(*m.solver, scale, fallback);
   result.contrast = m.options.contrast;
   if (fallback) fallback->contrast = m.options.contrast;
-  for (int attempt = 1; Impl::folded(result) && attempt <= m.options.retries; ++attempt) {
+  for (int attempt = 1; (Impl::folded(result) || !result.extent_met) && attempt <= m.options.retries;
+       ++attempt) {
     const double contrast = m.retry_contrast(attempt);
-    m.log("retry " + std::to_string(attempt) + ": " + std::to_string(result.mesh.inverted_tets) +
-          " inverted tetrahedra, " + std::to_string(result.flipped_faces) +
-          " flipped faces; more smoothing and steps, contrast " + std::to_string(contrast));
+    const std::string why =
+        Impl::folded(result)
+            ? std::to_string(result.mesh.inverted_tets) + " inverted tetrahedra, " +
+                  std::to_string(result.flipped_faces) + " flipped faces"
+            : "the model's extent not met (too stiff to follow the box)";
+    m.log("retry " + std::to_string(attempt) + ": " + why +
+          "; more smoothing and steps, contrast " + std::to_string(contrast));
     const int solves = result.solves;
     const double seconds = result.mesh.solve_seconds;
     const std::size_t linear_iterations = result.mesh.linear_iterations;

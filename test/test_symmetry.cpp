@@ -367,6 +367,10 @@ TEST(SymmetryTerm, ARelationThatMixesTheAxesNeedsIterations) {
     CAR::Resizing_options options;
     options.protective_mesh.target_tets = 8000;
     options.solver.iterations = iterations;
+    // one contrast for both: the iterations bulge the model in z, whose
+    // extent a retry at a lower contrast would meet, leaving the symmetry
+    // term little to do (0.0028 -> 0.0026 at contrast 10)
+    options.retries = 0;
     if (symmetric) options.symmetries = {plane};
     return CAR::Model_resizer(scene.soup.points, triangles, importance, options);
   };
@@ -380,7 +384,7 @@ TEST(SymmetryTerm, ARelationThatMixesTheAxesNeedsIterations) {
   const double without = residual_of(5, false), with = residual_of(5, true);
   std::cout << "turned barbell 1.5 1.5 1, 5 iterations, residual / diagonal: " << without
             << " without, " << with << " with its plane\n";
-  EXPECT_LT(with, 0.7 * without);  // 0.0082 -> 0.0045 when written
+  EXPECT_LT(with, 0.7 * without);  // 0.0140 -> 0.0069 (0.0082 -> 0.0045 when written)
 }
 
 }  // namespace

@@ -160,7 +160,9 @@ CAR::cli::Json quality_report(const CAR::Polygon_soup& input, const std::vector<
       .set("other_anisotropy_mean", rest.mean)
       .set("naive_other_anisotropy_mean", rest_naive.mean)
       .set("retries", r.retries_used)
-      .set("contrast_used", r.contrast);
+      .set("contrast_used", r.contrast)
+      .set("repaired_vertices", r.repaired_vertices)
+      .set("extent_met", r.extent_met);
 }
 
 const char* transfer_name(CAR::Importance_transfer t) {
@@ -624,6 +626,9 @@ int run(const CAR::cli::Options& o) {
     Step_record step{scales[k], resizer.resize(scales[k]), resizer.timings().factor,
                      resizer.solver_options(), Json::array()};
     step.resize_seconds = seconds_since(resize_start);
+    if (!step.result.extent_met)
+      std::cerr << "car_resize: warning: the model's extent misses the target (the model is too "
+                   "stiff to follow the box at every contrast tried; try a lower --contrast)\n";
     std::size_t index = 0;
     for (std::size_t r = 0; r < o.region_targets.size(); ++r) {
       if (o.region_targets[r].step != k) continue;

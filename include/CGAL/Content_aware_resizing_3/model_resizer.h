@@ -48,10 +48,15 @@ struct Resizing_options {
   double extent_tolerance = 0.002;
   /// solves allowed for meeting `extent_tolerance`
   int extent_iterations = 5;
-  /// attempts after a folded result, each with 4x the smoothness and 2x the
+  /// attempts after a folded result (one `repair_folds` could not put
+  /// right) or an unmet extent, each with 4x the smoothness and 2x the
   /// progressive steps of the one before, and a lower contrast: the last
   /// attempt uses the cube root of `contrast`
   int retries = 2;
+  /// put a solve's few inverted tetrahedra right by moving their vertices
+  /// (`repair_folds()`) before retrying; a repair that cannot changes
+  /// nothing and the retries follow
+  bool repair_folds = true;
   /// symmetry relations of the model to keep (detected or the user's); an
   /// empty list leaves symmetry to the content term alone
   std::vector<Symmetry_relation> symmetries;
@@ -96,6 +101,14 @@ struct Resizing_result {
   int solves = 0;             ///< solves made (extent correction and retries)
   /// the attempt that gave the result: 0 for the first, at most `Resizing_options::retries`
   int retries_used = 0;
+  /// protective-mesh vertices `repair_folds()` moved in the solve that gave
+  /// the result (0 if it folded nowhere)
+  std::size_t repaired_vertices = 0;
+  /// whether the model's extent is within `Resizing_options::extent_tolerance`
+  /// of the target on every axis. An attempt that cannot meet it (a model
+  /// too stiff to follow the box) is retried at a lower contrast, as a fold
+  /// is; if the last attempt cannot either, its result is the one returned.
+  bool extent_met = false;
   double contrast = 0;  ///< the contrast of the attempt that gave the result
   /// wall-clock seconds of carrying the model's points into the result's deformed mesh
   double interpolate_seconds = 0;

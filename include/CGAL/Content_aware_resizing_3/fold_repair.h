@@ -1,0 +1,68 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Local untangling of a deformed protective mesh: the few tetrahedra a
+// linear solve turns over are put right by moving their own vertices (and,
+// if need be, a ring or two around them), instead of solving the whole mesh
+// again at a lower contrast.
+
+#ifndef CGAL_CONTENT_AWARE_RESIZING_3_FOLD_REPAIR_H
+#define CGAL_CONTENT_AWARE_RESIZING_3_FOLD_REPAIR_H
+
+#include <CGAL/Content_aware_resizing_3/protective_mesh.h>
+
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Content_aware_resizing_3 {
+
+/// \ingroup PkgContentAwareResizing3Ref
+/// Options of `repair_folds()`.
+struct Fold_repair_options {
+  /// the det J the repair lifts every tetrahedron around a moved vertex
+  /// towards, as a fraction of the mean det J of the deformed mesh (its
+  /// volume over the rest volume); a repaired tetrahedron ends with det J > 0,
+  /// not necessarily this much
+  double det_floor = 0.1;
+  /// rings of neighbours the moved set may grow by when the inverted
+  /// tetrahedra's own vertices are not enough
+  int max_rings = 3;
+  /// the repair gives up (and changes nothing) rather than move more
+  /// vertices than this: a fold that large is the energy's, not a few
+  /// tetrahedra's, and wants a solve at a lower contrast
+  std::size_t max_vertices = 2000;
+};
+
+/// \ingroup PkgContentAwareResizing3Ref
+/// What `repair_folds()` did.
+struct Fold_repair_result {
+  std::size_t inverted_before = 0;  ///< tetrahedra with det J <= 0 (or not a number) on entry
+  std::size_t moved_vertices = 0;   ///< vertices moved (0 if none was inverted or it gave up)
+  bool repaired = false;            ///< whether no tetrahedron is inverted on return
+};
+
+/// \ingroup PkgContentAwareResizing3Ref
+/// @brief moves the vertices of the inverted tetrahedra of `positions` (a
+/// deformation of `mesh`) until none is inverted, the other vertices
+/// untouched.
+///
+/// Each vertex in turn goes to the least-squares point that lifts its
+/// tetrahedra's det J, which is linear in the vertex, to the floor (a
+/// convex piecewise-quadratic problem in three unknowns, solved by its
+/// active set), held near where it was; the move is kept only if it raises
+/// the smallest det J among its tetrahedra. A vertex on a box face keeps
+/// its coordinate normal to that face, so the box is met as before. When
+/// sweeps over the set no longer help, the set grows by a ring of
+/// neighbours, up to `options.max_rings` times.
+///
+/// If the repair cannot make every tetrahedron positive within the limits
+/// of `options`, `positions` is left as it was and `repaired` is false.
+/// @pre `positions.size() == mesh.points.size()`
+Fold_repair_result repair_folds(const Protective_mesh& mesh, std::vector<Vec3>& positions,
+                                const Fold_repair_options& options = {});
+
+}  // namespace Content_aware_resizing_3
+}  // namespace CGAL
+
+#endif

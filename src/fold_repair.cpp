@@ -1,0 +1,233 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// With one vertex p of a tetrahedron free, its signed volume is linear in p:
+// (1/6) n . (p - b), b a vertex of the opposite face and n that face's
+// normal scaled by twice its area. Dividing by the rest volume makes det J
+// = a . p + c, and lifting a vertex's tetrahedra to a floor a least-squares
+// problem in p with one row per tetrahedron below the floor.
+#include <CGAL/Content_aware_resizing_3/fold_repair.h>
+#include <CGAL/Content_aware_resizing_3/internal/eigen_conversions.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace CGAL {
+namespace Content_aware_resizing_3 {
+
+namespace {
+
+using internal::vec;
+
+struct Linear_det {
+  Eigen::Vector3d a;
+  double c;
+  double at(const Eigen::Vector3d& p) const { return a.dot(p) + c; }
+};
+
+// det J of tetrahedron `t` as a function of its k-th vertex, the other three at `x`
+Linear_det det_of_vertex(const Protective_mesh& mesh, const std::vector<Vec3>& x, std::size_t t,
+                         int k, double rest_volume) {
+  const auto& q = mesh.tets[t];
+  auto p = [&](int i) { return vec(x[q[std::size_t(i)]]); };
+  // the permutations of (0 1 2 3) with k first that keep the orientation
+  Eigen::Vector3d base, n;
+  switch (k) {
+    case 0: base = p(1); n = -(p(2) - p(1)).cross(p(3) - p(1)); break;
+    case 1: base = p(0); n = (p(2) - p(0)).cross(p(3) - p(0)); break;
+    case 2: base = p(0); n = (p(3) - p(0)).cross(p(1) - p(0)); break;
+    default: base = p(0); n = (p(1) - p(0)).cross(p(2) - p(0)); break;
+  }
+  Linear_det d;
+  d.a = n / (6 * rest_volume);
+  d.c = -d.a.dot(base);
+  return d;
+}
+
+class Fold_repairer {
+ public:
+  Fold_repairer(const Protective_mesh& mesh, std::vector<Vec3>& x, const Fold_repair_options& o)
+      : m_mesh(mesh), m_x(x), m_options(o), m_incident(mesh.points.size()),
+        m_rest_volume(mesh.tets.size()), m_in_set(mesh.points.size(), false) {
+    double rest = 0, deformed = 0;
+    for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+      const auto& q = mesh.tets[t];
+      m_rest_volume[t] = signed_volume(mesh.points[q[0]], mesh.points[q[1]], mesh.points[q[2]],
+                                       mesh.points[q[3]]);
+      rest += m_rest_volume[t];
+      deformed += volume(t);  // the box's volume, folds or not
+      for (int k = 0; k < 4; ++k) m_incident[q[std::size_t(k)]].push_back({t, k});
+    }
+    m_floor = o.det_floor * deformed / rest;
+  }
+
+  /// the tetrahedra with det J <= 0 (or not a number)
+  std::vector<std::size_t> inverted() const {
+    std::vector<std::size_t> out;
+    for (std::size_t t = 0; t < m_mesh.tets.size(); ++t)
+      if (!(det(t) > 0)) out.push_back(t);
+    return out;
+  }
+
+  /// moves the vertices of `inverted` (and rings around them) until the
+  /// tetrahedra around them are positive; false if the limits come first
+  /// (`m_x` then holds the attempt)
+  bool run(const std::vector<std::size_t>& inverted) {
+    for (std::size_t t : inverted) add_vertices_of(t);
+    if (m_set.size() > m_options.max_vertices) return false;
+    double smallest = lowest_det_around_set();
+    // sweeps go on until the smallest det is near the floor (the fit lands
+    // just short of it), not just above 0, where a flat tetrahedron would
+    // flatten the model inside it; or until they stall
+    const double enough = 0.9 * m_floor;
+    for (int ring = 0;; ++ring) {
+      for (int sweep = 0; sweep < 20 && !(smallest >= enough); ++sweep) {
+        for (std::size_t v : m_set) relax(v);
+        const double now = lowest_det_around_set();
+        const bool stalled = !(now > smallest + 1e-3 * m_floor);
+        smallest = now;
+        if (stalled) break;
+      }
+      if (smallest >= enough || ring == m_options.max_rings) break;
+      // more room: the vertices around the tetrahedra still below the floor
+      std::vector<std::size_t> grown = m_set;
+      std::vector<bool> in_grown = m_in_set;
+      for (std::size_t v : m_set)
+        for (const auto& [t, k] : m_incident[v])
+          if (!(det(t) >= m_floor))
+            for (std::size_t w : m_mesh.tets[t])
+              for (const auto& [u, slot] : m_incident[w])
+                for (std::size_t z : m_mesh.tets[u])
+                  if (!in_grown[z]) {
+                    in_grown[z] = true;
+                    grown.push_back(z);
+                  }
+      if (grown.size() > m_options.max_vertices) break;
+      m_set = std::move(grown);
+      m_in_set = std::move(in_grown);
+    }
+    return smallest > 0;
+  }
+
+ private:
+  struct Incidence {
+    std::size_t tet;
+    int slot;
+  };
+
+  double volume(std::size_t t) const {
+    const auto& q = m_mesh.tets[t];
+    return signed_volume(m_x[q[0]], m_x[q[1]], m_x[q[2]], m_x[q[3]]);
+  }
+  double det(std::size_t t) const { return volume(t) / m_rest_volume[t]; }
+
+  void add_vertices_of(std::size_t t) {
+    for (std::size_t v : m_mesh.tets[t])
+      if (!m_in_set[v]) {
+        m_in_set[v] = true;
+        m_set.push_back(v);
+      }
+  }
+  double lowest_det_around_set() const {
+    double lowest = std::numeric_limits<double>::infinity();
+    for (std::size_t v : m_set)
+      for (const auto& [t, k] : m_incident[v]) {
+        const double d = det(t);
+        if (!(d >= lowest)) lowest = d;  // a NaN becomes the lowest
+      }
+    return lowest;
+  }
+
+  // Moves v to the least-squares point of its rows below the floor, near
+  // where it is, in the coordinates no box face fixes; keeps the move if it
+  // raises the smallest det J of v's tetrahedra.
+  void relax(std::size_t v) {
+    std::vector<Linear_det> dets;
+    double scale = 0;  // |a|^2 ~ 1 / edge length^2: what "near" is measured in
+    for (const auto& [t, k] : m_incident[v]) {
+      dets.push_back(det_of_vertex(m_mesh, m_x, t, k, m_rest_volume[t]));
+      scale += dets.back().a.squaredNorm();
+    }
+    const double proximity = 1e-3 * scale / double(dets.size());
+    const Eigen::Vector3d start = vec(m_x[v]);
+    auto lowest_at = [&](const Eigen::Vector3d& p) {
+      double lowest = std::numeric_limits<double>::infinity();
+      for (const Linear_det& d : dets) lowest = std::min(lowest, d.at(p));
+      return lowest;
+    };
+    std::array<bool, 3> free{};
+    for (int c = 0; c < 3; ++c) free[c] = !m_mesh.on_min_face(v, c) && !m_mesh.on_max_face(v, c);
+
+    Eigen::Vector3d p = start;
+    std::vector<bool> active(dets.size(), false);
+    for (int round = 0; round < 10; ++round) {
+      bool changed = false;
+      for (std::size_t i = 0; i < dets.size(); ++i) {
+        const bool below = dets[i].at(p) < m_floor;
+        changed |= below != active[i];
+        active[i] = below;
+      }
+      if (!changed) break;
+      Eigen::Matrix3d H = proximity * Eigen::Matrix3d::Identity();
+      Eigen::Vector3d rhs = proximity * start;
+      for (std::size_t i = 0; i < dets.size(); ++i)
+        if (active[i]) {
+          H += dets[i].a * dets[i].a.transpose();
+          rhs += dets[i].a * (m_floor - dets[i].c);
+        }
+      // a fixed coordinate stays at its start: its row becomes the identity's
+      for (int c = 0; c < 3; ++c)
+        if (!free[c]) {
+          rhs -= H.col(c) * start(c);
+          H.row(c).setZero();
+          H.col(c).setZero();
+          H(c, c) = 1;
+          rhs(c) = start(c);
+        }
+      p = H.ldlt().solve(rhs);
+    }
+    if (p.allFinite() && lowest_at(p) > lowest_at(start)) m_x[v] = {p(0), p(1), p(2)};
+  }
+
+  const Protective_mesh& m_mesh;
+  std::vector<Vec3>& m_x;
+  Fold_repair_options m_options;
+  std::vector<std::vector<Incidence>> m_incident;
+  std::vector<double> m_rest_volume;
+  double m_floor = 0;
+  std::vector<bool> m_in_set;
+  std::vector<std::size_t> m_set;
+};
+
+}  // namespace
+
+Fold_repair_result repair_folds(const Protective_mesh& mesh, std::vector<Vec3>& positions,
+                                const Fold_repair_options& options) {
+  if (positions.size() != mesh.points.size())
+    throw std::invalid_argument("repair_folds: one position per mesh vertex expected");
+  Fold_repair_result result;
+  Fold_repairer repairer(mesh, positions, options);
+  const std::vector<std::size_t> bad = repairer.inverted();
+  result.inverted_before = bad.size();
+  if (bad.empty()) {
+    result.repaired = true;
+    return result;
+  }
+  const std::vector<Vec3> original = positions;
+  // the sweeps only look at the tetrahedra around the set: check them all
+  if (repairer.run(bad) && repairer.inverted().empty()) {
+    for (std::size_t v = 0; v < positions.size(); ++v)
+      result.moved_vertices += positions[v] != original[v];
+    result.repaired = true;
+  } else {
+    positions = original;
+  }
+  return result;
+}
+
+}  // namespace Content_aware_resizing_3
+}  // namespace CGAL

@@ -1,0 +1,192 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Content_aware_resizing_3/fold_repair.h>
+#include <CGAL/Content_aware_resizing_3/model_resizer.h>
+#include <CGAL/Content_aware_resizing_3/resizing_solver.h>
+#include <CGAL/Content_aware_resizing_3/scene_generator.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <set>
+
+namespace CAR = CGAL::Content_aware_resizing_3;
+
+namespace {
+
+// The unit cube meshed once (no model to refine towards), and its naive
+// scaling by 1.5 x 1 x 1.2, which every test here then damages.
+class Cube_mesh : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    CAR::Protective_mesh_options options;
+    options.target_tets = 3000;
+    const CAR::Axis_box cube{{0, 0, 0}, {1, 1, 1}};
+    mesh = new CAR::Protective_mesh(
+        CAR::make_protective_mesh(cube, cube.diagonal(), {{0.5, 0.5, 0.5}}, {0.0}, options));
+  }
+  static void TearDownTestSuite() { delete mesh; }
+
+  static std::vector<CAR::Vec3> scaled() {
+    std::vector<CAR::Vec3> x = mesh->points;
+    for (CAR::Vec3& p : x) p = {1.5 * p[0], p[1], 1.2 * p[2]};
+    return x;
+  }
+  static std::size_t inverted(const std::vector<CAR::Vec3>& x) {
+    const auto dets = CAR::deformation_determinants(*mesh, x);
+    return std::size_t(std::count_if(dets.begin(), dets.end(), [](double d) { return !(d > 0); }));
+  }
+  static bool on_box(std::size_t v) { return mesh->box_faces[v] != 0; }
+  // the vertices within `rings` tetrahedron hops of `v`
+  static std::set<std::size_t> rings_around(std::size_t v, int rings) {
+    std::set<std::size_t> near{v};
+    for (int r = 0; r < rings; ++r) {
+      std::set<std::size_t> next = near;
+      for (const auto& t : mesh->tets)
+        if (std::any_of(t.begin(), t.end(), [&](std::size_t w) { return near.count(w) > 0; }))
+          next.insert(t.begin(), t.end());
+      near = std::move(next);
+    }
+    return near;
+  }
+  // the interior vertex nearest `p`, and a vertex sharing a tetrahedron with it
+  static std::pair<std::size_t, std::size_t> interior_vertex_and_neighbour(const CAR::Vec3& p) {
+    std::size_t best = 0;
+    double best_d = 1e300;
+    for (std::size_t v = 0; v < mesh->points.size(); ++v) {
+      const CAR::Vec3& q = mesh->points[v];
+      const double d = std::hypot(q[0] - p[0], q[1] - p[1], q[2] - p[2]);
+      if (!on_box(v) && d < best_d) best = v, best_d = d;
+    }
+    for (const auto& t : mesh->tets)
+      if (std::find(t.begin(), t.end(), best) != t.end())
+        for (std::size_t w : t)
+          if (w != best) return {best, w};
+    return {best, best};
+  }
+
+  static CAR::Protective_mesh* mesh;
+};
+CAR::Protective_mesh* Cube_mesh::mesh = nullptr;
+
+}  // namespace
+
+TEST_F(Cube_mesh, AFoldIsPutRightByMovingOnlyVerticesNearIt) {
+  std::vector<CAR::Vec3> x = scaled();
+  const auto [v, w] = interior_vertex_and_neighbour({0.5, 0.5, 0.5});
+  // v pushed through its neighbour, 1.6 times as far as w: its tetrahedra
+  // on w's side turn over
+  for (int c = 0; c < 3; ++c) x[v][c] += 1.6 * (x[w][c] - x[v][c]);
+  const std::vector<CAR::Vec3> damaged = x;
+  ASSERT_GT(inverted(x), 0u);
+
+  const CAR::Fold_repair_options options;
+  const CAR::Fold_repair_result r = CAR::repair_folds(*mesh, x, options);
+  EXPECT_TRUE(r.repaired);
+  EXPECT_EQ(r.inverted_before, inverted(damaged));
+  EXPECT_EQ(inverted(x), 0u);
+  EXPECT_GE(r.moved_vertices, 1u);
+  EXPECT_LE(r.moved_vertices, options.max_vertices);
+  // the moves stay within the rings the set may grow by (one more: a ring
+  // is grown around the vertices of the tetrahedra still low)
+  const std::set<std::size_t> near = rings_around(v, options.max_rings + 2);
+  std::size_t moved = 0;
+  for (std::size_t u = 0; u < x.size(); ++u) {
+    if (x[u] == damaged[u]) continue;
+    ++moved;
+    EXPECT_TRUE(near.count(u)) << "vertex " << u << " moved, far from the fold";
+  }
+  EXPECT_EQ(moved, r.moved_vertices);
+}
+
+TEST_F(Cube_mesh, ABoxFaceVertexSlidesInItsFaceOnly) {
+  std::vector<CAR::Vec3> x = scaled();
+  // a vertex on the face x = 0 (on no other face), slid along y past its
+  // neighbours on that face
+  std::size_t v = mesh->points.size();
+  for (std::size_t u = 0; u < mesh->points.size() && v == mesh->points.size(); ++u)
+    if (mesh->box_faces[u] == 1 && std::abs(mesh->points[u][1] - 0.5) < 0.2 &&
+        std::abs(mesh->points[u][2] - 0.5) < 0.2)
+      v = u;
+  ASSERT_LT(v, mesh->points.size());
+  x[v][1] += 0.3;
+  ASSERT_GT(inverted(x), 0u);
+  const std::vector<CAR::Vec3> damaged = x;
+
+  const CAR::Fold_repair_result r = CAR::repair_folds(*mesh, x);
+  EXPECT_TRUE(r.repaired);
+  EXPECT_EQ(inverted(x), 0u);
+  // every vertex keeps the coordinates its box faces fix
+  for (std::size_t u = 0; u < x.size(); ++u)
+    for (int c = 0; c < 3; ++c)
+      if (mesh->on_min_face(u, c) || mesh->on_max_face(u, c))
+        EXPECT_EQ(x[u][c], damaged[u][c]) << "vertex " << u << " axis " << c;
+}
+
+TEST_F(Cube_mesh, AFoldTooLargeToRepairIsLeftAsItWas) {
+  // the whole mesh mirrored: every tetrahedron inverted, far more vertices
+  // than a repair may move
+  std::vector<CAR::Vec3> x = scaled();
+  for (CAR::Vec3& p : x) p[0] = 1.5 - p[0];
+  const std::vector<CAR::Vec3> before = x;
+  const CAR::Fold_repair_result r = CAR::repair_folds(*mesh, x);
+  EXPECT_FALSE(r.repaired);
+  EXPECT_EQ(r.inverted_before, mesh->tets.size());
+  EXPECT_EQ(r.moved_vertices, 0u);
+  EXPECT_EQ(x, before);
+}
+
+TEST_F(Cube_mesh, AFoldFreeDeformationIsNotTouched) {
+  std::vector<CAR::Vec3> x = scaled();
+  const std::vector<CAR::Vec3> before = x;
+  const CAR::Fold_repair_result r = CAR::repair_folds(*mesh, x);
+  EXPECT_TRUE(r.repaired);
+  EXPECT_EQ(r.inverted_before, 0u);
+  EXPECT_EQ(r.moved_vertices, 0u);
+  EXPECT_EQ(x, before);
+  std::vector<CAR::Vec3> too_few(3);
+  EXPECT_THROW(CAR::repair_folds(*mesh, too_few), std::invalid_argument);
+}
+
+// In the resizer: where a repair acts, the result is fold-free and the same
+// solves without it fail or end elsewhere; where none acts, the result is
+// the same to the bit. (The repairs are told through the log: a repaired
+// correction step may be followed by solves that need none.)
+TEST(Fold_repair_in_resizing, ARepairReplacesAFailureAndChangesNothingElse) {
+  const CAR::Scene scene = CAR::make_barbell();
+  const auto triangles = CAR::triangulate_polygons(scene.soup).triangles;
+  std::vector<double> importance(scene.soup.points.size(), 0.0);
+  for (std::size_t v : scene.important_vertices()) importance[v] = 1;
+  std::size_t repairs = 0;
+  CAR::Resizing_options options;
+  options.protective_mesh.target_tets = 8000;
+  options.contrast = 1e4;  // stiff spheres: the free tetrahedra beside them turn over
+  options.retries = 0;
+  options.log = [&](const std::string& message) { repairs += message.rfind("fold repair", 0) == 0; };
+  CAR::Model_resizer resizer(scene.soup.points, triangles, importance, options);
+  CAR::Resizing_options without = options;
+  without.repair_folds = false;
+  std::size_t repaired_targets = 0;
+  for (const CAR::Vec3& scale : {CAR::Vec3{1.5, 1, 1.8}, CAR::Vec3{2, 1, 1.5}, CAR::Vec3{1, 1, 2.5},
+                                 CAR::Vec3{2.5, 1.2, 1}}) {
+    ASSERT_EQ(resizer.set_options(options), CAR::Update_cost::re_solve);
+    repairs = 0;
+    const CAR::Resizing_result r = resizer.resize(scale);
+    EXPECT_EQ(r.mesh.inverted_tets, 0u);
+    EXPECT_GT(r.mesh.min_det_J, 0);
+    ASSERT_EQ(resizer.set_options(without), CAR::Update_cost::re_solve);
+    if (repairs == 0) {
+      EXPECT_EQ(resizer.resize(scale).points, r.points);
+      continue;
+    }
+    ++repaired_targets;
+    try {
+      EXPECT_NE(resizer.resize(scale).points, r.points);
+    } catch (const CAR::Resizing_failure&) {  // the fold, unrepaired
+    }
+  }
+  std::cout << repaired_targets << " of 4 targets repaired\n";
+  EXPECT_GT(repaired_targets, 0u);  // 3 of 4 when written
+}
