@@ -56,6 +56,7 @@ add_library(content_aware_resizing_3
   src/protective_mesh.cpp
   src/embedding.cpp
   src/importance_transfer.cpp
+  src/deformation_energy.cpp
   src/resizing_solver.cpp
   src/fold_repair.cpp
   src/sparse_spd_solver.cpp

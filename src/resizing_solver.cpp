@@ -15,6 +15,7 @@
 // solve time, and M_r is the content target of its tetrahedra. So the
 // matrix is fixed and every global step is back-substitution (or, with
 // PCG, iterations from the previous iterate).
+#include <CGAL/Content_aware_resizing_3/internal/deformation_energy.h>
 #include <CGAL/Content_aware_resizing_3/internal/eigen_conversions.h>
 #include <CGAL/Content_aware_resizing_3/mean_value_coordinates_3.h>
 #include <CGAL/Content_aware_resizing_3/resizing_solver.h>
@@ -43,29 +44,13 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Gradients of the four linear basis functions of a tetrahedron, so that
-// the deformation gradient is J = sum_k p'_k grad_k^T.
-struct Tet_gradients {
-  std::array<Eigen::Vector3d, 4> grad;
-  double volume;
-};
-
 using internal::affine_part;
 using internal::linear_part;
+using internal::Tet_gradients;
+using internal::tet_gradients;
 using internal::to_mat3;
 using internal::to_vec3;
 using internal::vec;
-
-Tet_gradients tet_gradients(const Protective_mesh& mesh, const std::array<std::size_t, 4>& t) {
-  Eigen::Matrix3d D;
-  for (int k = 0; k < 3; ++k) D.col(k) = vec(mesh.points[t[k + 1]]) - vec(mesh.points[t[0]]);
-  const Eigen::Matrix3d Dinv = D.inverse();
-  Tet_gradients g;
-  g.volume = D.determinant() / 6.0;
-  for (int k = 0; k < 3; ++k) g.grad[k + 1] = Dinv.row(k).transpose();
-  g.grad[0] = -(g.grad[1] + g.grad[2] + g.grad[3]);
-  return g;
-}
 
 Eigen::Matrix3d deformation_gradient(const Tet_gradients& g, const std::array<std::size_t, 4>& t,
                                      const std::vector<Vec3>& x) {
@@ -109,50 +94,6 @@ void add_squared_row(Triplets& out, const std::vector<std::pair<std::size_t, dou
                      double w) {
   for (const auto& [i, a] : row)
     for (const auto& [j, b] : row) out.emplace_back(int(i), int(j), w * a * b);
-}
-
-// F_R: sum over adjacent tetrahedra of u |grad_t x - grad_t' x|^2, one row per
-// gradient component, u the pair's mean weight times its mean volume. The
-// three rows of a pair share its five vertices, so their squares are summed
-// into one 5 x 5 block: a third of the triplets of a row at a time (on 47k
-// tets, 2.4M instead of 7M).
-void add_jacobian_smoothness(Triplets& out, const Protective_mesh& mesh,
-                             const std::vector<Tet_gradients>& g,
-                             const std::vector<double>& tet_weight, double lambda) {
-  const auto neighbors = tet_neighbors(mesh.tets);
-  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
-    for (int side = 0; side < 4; ++side) {
-      const std::int64_t n = neighbors[t][side];
-      if (n < 0 || std::size_t(n) < t) continue;
-      const std::size_t u = std::size_t(n);
-      const double w = lambda * 0.25 * (tet_weight[t] + tet_weight[u]) *
-                       (g[t].volume + g[u].volume);
-      // the two tetrahedra share a face: five distinct vertices, t's four
-      // first; where u's vertex k sits among them
-      std::array<std::size_t, 5> vertex{mesh.tets[t][0], mesh.tets[t][1], mesh.tets[t][2],
-                                        mesh.tets[t][3], 0};
-      std::array<int, 4> slot_of_u{};
-      for (int k = 0; k < 4; ++k) {
-        const std::size_t v = mesh.tets[u][k];
-        const auto shared = std::find(vertex.begin(), vertex.begin() + 4, v);
-        if (shared != vertex.begin() + 4) {
-          slot_of_u[k] = int(shared - vertex.begin());
-        } else {
-          slot_of_u[k] = 4;
-          vertex[4] = v;
-        }
-      }
-      double block[5][5] = {};
-      for (int comp = 0; comp < 3; ++comp) {
-        double a[5] = {0, 0, 0, 0, 0};
-        for (int k = 0; k < 4; ++k) a[k] += g[t].grad[k](comp);
-        for (int k = 0; k < 4; ++k) a[slot_of_u[k]] -= g[u].grad[k](comp);
-        for (int i = 0; i < 5; ++i)
-          for (int j = 0; j < 5; ++j) block[i][j] += w * a[i] * a[j];
-      }
-      for (int i = 0; i < 5; ++i)
-        for (int j = 0; j < 5; ++j) out.emplace_back(int(vertex[i]), int(vertex[j]), block[i][j]);
-    }
 }
 
 // F_M: each interior vertex keeps its mean-value coordinates with respect to
@@ -409,36 +350,34 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
   }
   constraint_scale = total / (mesh.box.diagonal() * mesh.box.diagonal());
 
-  // the part of the matrix shared by the three coordinates
-  Triplets shared_entries;
-  shared_entries.reserve(16 * mesh.tets.size() + 25 * 2 * mesh.tets.size());
-  if (options.energy == Energy::similarity) {
-    for (std::size_t t = 0; t < mesh.tets.size(); ++t)
-      for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j)
-          shared_entries.emplace_back(int(mesh.tets[t][i]), int(mesh.tets[t][j]),
-                              content_weight[t] * gradients[t].grad[i].dot(gradients[t].grad[j]));
-  } else {
+  // the part of the matrix shared by the three coordinates: the content
+  // term and the smoothness, then what only some settings have (the
+  // paper's one-ring term, the regions' rows) from triplets
+  Triplets extra_entries;
+  if (options.energy != Energy::similarity) {
     std::vector<double> vertex_weight(n);
     for (std::size_t v = 0; v < n; ++v)  // volume-free, like the paper's omega_i
       vertex_weight[v] = (1 + (contrast - 1) * importance[v]) * total /
                          (mesh.box.extent(0) * mesh.box.extent(1) * mesh.box.extent(2)) *
                          std::pow(mesh.box.diagonal(), 2) / double(n);
-    add_one_ring_mvc(shared_entries, mesh, vertex_weight);
+    add_one_ring_mvc(extra_entries, mesh, vertex_weight);
     std::fill(content_weight.begin(), content_weight.end(), 0.0);
   }
-  add_jacobian_smoothness(shared_entries, mesh, gradients, tet_weight, options.smoothness);
+  Sparse shared = internal::content_and_smoothness_matrix(
+      mesh, tet_neighbors(mesh.tets), gradients, content_weight, tet_weight, options.smoothness);
   prepare_regions();
   std::vector<std::pair<std::size_t, double>> row;
   for (std::size_t r = 0; r < regions.size(); ++r)
     for (const Embedded_point& e : regions[r].points) {
       row.clear();
       for (int i = 0; i < 4; ++i) row.emplace_back(e.vertices[i], e.weights[i]);
-      add_squared_row(shared_entries, row, region_point_weight[r]);
+      add_squared_row(extra_entries, row, region_point_weight[r]);
     }
-  Sparse shared(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-  shared.setFromTriplets(shared_entries.begin(), shared_entries.end());
-  Triplets().swap(shared_entries);
+  if (!extra_entries.empty()) {
+    Sparse extra(shared.rows(), shared.cols());
+    extra.setFromTriplets(extra_entries.begin(), extra_entries.end());
+    shared += extra;
+  }
 
   prepare_symmetries(symmetry_input);
   for (int c = 0; c < 3; ++c) {

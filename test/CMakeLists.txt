@@ -17,7 +17,8 @@ add_executable(car_tests
   test_user_control.cpp
   test_fuzz_regressions.cpp
   test_progress.cpp
-  test_fold_repair.cpp)
+  test_fold_repair.cpp
+  test_deformation_energy.cpp)
 target_link_libraries(car_tests PRIVATE content_aware_resizing_3 car_tools GTest::gtest_main)
 target_compile_definitions(car_tests PRIVATE
   CAR3_CGAL_DATA_ARCHIVE="${CAR3_CGAL_DATA_ARCHIVE}"
