@@ -991,6 +991,29 @@ void fill_support(const Surface& surface, Symmetry_relation& relation,
   relation.pairs = pairs_of(forward_passed, forward_images, surface.points, max_pairs);
 }
 
+// Whether an even sample of `domain` (every k-th vertex, about 4 x
+// `max_pairs` of them) already fits the relation with a residual half as
+// large again as `maximum_residual`: a chance candidate is then dropped
+// after a few thousand closest-point queries instead of one per vertex of
+// its patch (bunny00 Loop 1, 10 such candidates on 150k vertices: the
+// refinement stage 1.51 -> 1.29 s; bench/RESULTS.md). Two samples of one
+// patch give RMS residuals a few percent apart, so the margin leaves the
+// decision to the full support wherever it could go the other way.
+bool clearly_above_residual(const Surface& surface, const Symmetry_relation& relation,
+                            const std::vector<std::size_t>& domain, double tolerance,
+                            double cos_normal, std::size_t max_pairs, double maximum_residual) {
+  const std::size_t wanted = 4 * max_pairs;
+  if (domain.size() <= 2 * wanted) return false;
+  std::vector<std::size_t> sample;
+  for (std::size_t i = 0; i < domain.size(); i += domain.size() / wanted) sample.push_back(domain[i]);
+  std::vector<std::size_t> passed;
+  std::vector<Vector> images;
+  verified_vertices(surface, Symmetry_test(surface, relation, false, tolerance, cos_normal), sample,
+                    passed, images);
+  return symmetry_residual(relation, pairs_of(passed, images, surface.points, max_pairs)) >
+         1.5 * maximum_residual;
+}
+
 std::vector<std::size_t> vertices_of(const Samples& samples, const Surface& surface,
                                      const std::vector<std::size_t>& patch) {
   std::vector<char> in_patch(samples.size(), 0);
@@ -1147,13 +1170,15 @@ std::vector<Symmetry_relation> detect_symmetries(
   });
   std::vector<Candidate> kept = prune(std::move(candidates), surface, samples, scales, options);
   std::vector<Symmetry_relation> relations;
+  const double maximum_residual = options.maximum_residual * surface.diagonal;
   for (Candidate& c : kept) {
-    fill_support(surface, c.relation, vertices_of(samples, surface, c.domain),
-                 vertices_of(samples, surface, c.image), tolerance, verification.cos_normal,
-                 options.maximum_pairs);
-    if (symmetry_residual(c.relation, c.relation.pairs) >
-        options.maximum_residual * surface.diagonal)
+    const std::vector<std::size_t> domain = vertices_of(samples, surface, c.domain);
+    if (clearly_above_residual(surface, c.relation, domain, tolerance, verification.cos_normal,
+                               options.maximum_pairs, maximum_residual))
       continue;
+    fill_support(surface, c.relation, domain, vertices_of(samples, surface, c.image), tolerance,
+                 verification.cos_normal, options.maximum_pairs);
+    if (symmetry_residual(c.relation, c.relation.pairs) > maximum_residual) continue;
     std::vector<std::size_t> support;
     for (std::size_t v : c.relation.support)
       support.insert(support.end(), weld.copies[v].begin(), weld.copies[v].end());
