@@ -93,7 +93,8 @@ class Fold_repairer {
         if (stalled) break;
       }
       if (smallest >= enough || ring == m_options.max_rings) break;
-      // more room: the vertices around the tetrahedra still below the floor
+      // more room: the neighbours of the vertices of the tetrahedra still
+      // below the floor (up to two rings beyond the set)
       std::vector<std::size_t> grown = m_set;
       std::vector<bool> in_grown = m_in_set;
       for (std::size_t v : m_set)
@@ -137,7 +138,8 @@ class Fold_repairer {
     for (std::size_t v : m_set)
       for (const auto& [t, k] : m_incident[v]) {
         const double d = det(t);
-        if (!(d >= lowest)) lowest = d;  // a NaN becomes the lowest
+        if (std::isnan(d)) return d;  // worse than any number
+        lowest = std::min(lowest, d);
       }
     return lowest;
   }
@@ -156,7 +158,10 @@ class Fold_repairer {
     const Eigen::Vector3d start = vec(m_x[v]);
     auto lowest_at = [&](const Eigen::Vector3d& p) {
       double lowest = std::numeric_limits<double>::infinity();
-      for (const Linear_det& d : dets) lowest = std::min(lowest, d.at(p));
+      for (const Linear_det& d : dets) {
+        if (std::isnan(d.at(p))) return d.at(p);
+        lowest = std::min(lowest, d.at(p));
+      }
       return lowest;
     };
     std::array<bool, 3> free{};

@@ -522,9 +522,13 @@ struct Model_resizer::Impl {
   // the stiff ones on fine meshes (bench/RESULTS.md, "Why the finer meshes
   // fold"); moving their vertices puts them right at a fraction of the cost
   // of a retry, whose lower contrast also protects less.
+  // The repair moves vertices one at a time, which would break a mirrored
+  // mesh's symmetry: there the retries stay.
   void repair(Resizing_result& r) const {
     r.repaired_vertices = 0;
-    if (!options.repair_folds || r.mesh.inverted_tets == 0) return;
+    const bool mirrored = std::any_of(mesh.mirror_vertex.begin(), mesh.mirror_vertex.end(),
+                                      [](const auto& m) { return !m.empty(); });
+    if (!options.repair_folds || r.mesh.inverted_tets == 0 || mirrored) return;
     const auto t0 = std::chrono::steady_clock::now();
     const Fold_repair_result repair = repair_folds(mesh, r.mesh.positions);
     if (repair.repaired) {
@@ -1119,12 +1123,13 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
         Impl::folded(result)
             ? std::to_string(result.mesh.inverted_tets) + " inverted tetrahedra, " +
                   std::to_string(result.flipped_faces) + " flipped faces"
-            : "the model's extent not met (too stiff to follow the box)";
+            : "the model's extent not met";
     m.log("retry " + std::to_string(attempt) + ": " + why +
           "; more smoothing and steps, contrast " + std::to_string(contrast));
     const int solves = result.solves;
     const double seconds = result.mesh.solve_seconds;
     const std::size_t linear_iterations = result.mesh.linear_iterations;
+    if (!Impl::folded(result)) fallback = result;  // fold-free, its extent missed: kept should the retries fold
     std::optional<Resizing_result> attempt_fallback;
     result = m.solve_to_extent(*m.make_solver(m.retry_options(attempt), contrast), scale,
                                attempt_fallback);

@@ -1003,7 +1003,7 @@ bool clearly_above_residual(const Surface& surface, const Symmetry_relation& rel
                             const std::vector<std::size_t>& domain, double tolerance,
                             double cos_normal, std::size_t max_pairs, double maximum_residual) {
   const std::size_t wanted = 4 * max_pairs;
-  if (domain.size() <= 2 * wanted) return false;
+  if (wanted == 0 || domain.size() <= 2 * wanted) return false;
   std::vector<std::size_t> sample;
   for (std::size_t i = 0; i < domain.size(); i += domain.size() / wanted) sample.push_back(domain[i]);
   std::vector<std::size_t> passed;

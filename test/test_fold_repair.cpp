@@ -89,9 +89,9 @@ TEST_F(Cube_mesh, AFoldIsPutRightByMovingOnlyVerticesNearIt) {
   EXPECT_EQ(inverted(x), 0u);
   EXPECT_GE(r.moved_vertices, 1u);
   EXPECT_LE(r.moved_vertices, options.max_vertices);
-  // the moves stay within the rings the set may grow by (one more: a ring
-  // is grown around the vertices of the tetrahedra still low)
-  const std::set<std::size_t> near = rings_around(v, options.max_rings + 2);
+  // the moves stay within the rings the set may grow by: each growth adds
+  // up to two (the neighbours of the vertices of the tetrahedra still low)
+  const std::set<std::size_t> near = rings_around(v, 2 * options.max_rings + 1);
   std::size_t moved = 0;
   for (std::size_t u = 0; u < x.size(); ++u) {
     if (x[u] == damaged[u]) continue;
@@ -126,8 +126,8 @@ TEST_F(Cube_mesh, ABoxFaceVertexSlidesInItsFaceOnly) {
 }
 
 TEST_F(Cube_mesh, AFoldTooLargeToRepairIsLeftAsItWas) {
-  // the whole mesh mirrored: every tetrahedron inverted, far more vertices
-  // than a repair may move
+  // the whole mesh mirrored: every tetrahedron inverted, and no move can
+  // right the ones whose vertices the box faces fix
   std::vector<CAR::Vec3> x = scaled();
   for (CAR::Vec3& p : x) p[0] = 1.5 - p[0];
   const std::vector<CAR::Vec3> before = x;
@@ -136,6 +136,17 @@ TEST_F(Cube_mesh, AFoldTooLargeToRepairIsLeftAsItWas) {
   EXPECT_EQ(r.inverted_before, mesh->tets.size());
   EXPECT_EQ(r.moved_vertices, 0u);
   EXPECT_EQ(x, before);
+  // and a fold larger than the repair may touch is left without a try
+  std::vector<CAR::Vec3> y = scaled();
+  const auto [v, w] = interior_vertex_and_neighbour({0.5, 0.5, 0.5});
+  for (int c = 0; c < 3; ++c) y[v][c] += 1.6 * (y[w][c] - y[v][c]);
+  const std::vector<CAR::Vec3> damaged = y;
+  CAR::Fold_repair_options tight;
+  tight.max_vertices = 3;  // fewer than one tetrahedron's
+  const CAR::Fold_repair_result none = CAR::repair_folds(*mesh, y, tight);
+  EXPECT_FALSE(none.repaired);
+  EXPECT_GT(none.inverted_before, 0u);
+  EXPECT_EQ(y, damaged);
 }
 
 TEST_F(Cube_mesh, AFoldFreeDeformationIsNotTouched) {

@@ -627,8 +627,8 @@ int run(const CAR::cli::Options& o) {
                      resizer.solver_options(), Json::array()};
     step.resize_seconds = seconds_since(resize_start);
     if (!step.result.extent_met)
-      std::cerr << "car_resize: warning: the model's extent misses the target (the model is too "
-                   "stiff to follow the box at every contrast tried; try a lower --contrast)\n";
+      std::cerr << "car_resize: warning: the model's extent misses the target after every retry "
+                   "(a model too stiff to follow the box: try a lower --contrast)\n";
     std::size_t index = 0;
     for (std::size_t r = 0; r < o.region_targets.size(); ++r) {
       if (o.region_targets[r].step != k) continue;

@@ -25,8 +25,9 @@ struct Fold_repair_options {
   /// volume over the rest volume); a repaired tetrahedron ends with det J > 0,
   /// not necessarily this much
   double det_floor = 0.1;
-  /// rings of neighbours the moved set may grow by when the inverted
-  /// tetrahedra's own vertices are not enough
+  /// times the moved set may grow when the inverted tetrahedra's own
+  /// vertices are not enough, each time by the neighbours of the vertices
+  /// of its tetrahedra still below the floor (up to two rings)
   int max_rings = 3;
   /// the repair gives up (and changes nothing) rather than move more
   /// vertices than this: a fold that large is the energy's, not a few
@@ -53,8 +54,9 @@ struct Fold_repair_result {
 /// active set), held near where it was; the move is kept only if it raises
 /// the smallest det J among its tetrahedra. A vertex on a box face keeps
 /// its coordinate normal to that face, so the box is met as before. When
-/// sweeps over the set no longer help, the set grows by a ring of
-/// neighbours, up to `options.max_rings` times.
+/// sweeps over the set no longer help, the set grows by the neighbours of
+/// the vertices of its tetrahedra still below the floor, up to
+/// `options.max_rings` times.
 ///
 /// If the repair cannot make every tetrahedron positive within the limits
 /// of `options`, `positions` is left as it was and `repaired` is false.

@@ -55,7 +55,8 @@ struct Resizing_options {
   int retries = 2;
   /// put a solve's few inverted tetrahedra right by moving their vertices
   /// (`repair_folds()`) before retrying; a repair that cannot changes
-  /// nothing and the retries follow
+  /// nothing and the retries follow. A mirrored protective mesh is not
+  /// repaired: moving its vertices one at a time would break its symmetry
   bool repair_folds = true;
   /// symmetry relations of the model to keep (detected or the user's); an
   /// empty list leaves symmetry to the content term alone
@@ -105,9 +106,9 @@ struct Resizing_result {
   /// the result (0 if it folded nowhere)
   std::size_t repaired_vertices = 0;
   /// whether the model's extent is within `Resizing_options::extent_tolerance`
-  /// of the target on every axis. An attempt that cannot meet it (a model
-  /// too stiff to follow the box) is retried at a lower contrast, as a fold
-  /// is; if the last attempt cannot either, its result is the one returned.
+  /// of the target on every axis. An attempt that misses it (typically a
+  /// model too stiff to follow the box) is retried at a lower contrast, as a
+  /// fold is; if no attempt meets it, the last fold-free one is returned.
   bool extent_met = false;
   double contrast = 0;  ///< the contrast of the attempt that gave the result
   /// wall-clock seconds of carrying the model's points into the result's deformed mesh
