@@ -1116,8 +1116,8 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
   Resizing_result result = m.solve_to_extent(*m.solver, scale, fallback);
   result.contrast = m.options.contrast;
   if (fallback) fallback->contrast = m.options.contrast;
-  for (int attempt = 1; (Impl::folded(result) || !result.extent_met) && attempt <= m.options.retries;
-       ++attempt) {
+  for (int attempt = 1;
+       (Impl::folded(result) || !result.extent_met) && attempt <= m.options.retries; ++attempt) {
     const double contrast = m.retry_contrast(attempt);
     const std::string why =
         Impl::folded(result)
@@ -1129,7 +1129,8 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
     const int solves = result.solves;
     const double seconds = result.mesh.solve_seconds;
     const std::size_t linear_iterations = result.mesh.linear_iterations;
-    if (!Impl::folded(result)) fallback = result;  // fold-free, its extent missed: kept should the retries fold
+    // fold-free, its extent missed: kept should the retries fold
+    if (!Impl::folded(result)) fallback = result;
     std::optional<Resizing_result> attempt_fallback;
     result = m.solve_to_extent(*m.make_solver(m.retry_options(attempt), contrast), scale,
                                attempt_fallback);

@@ -1005,7 +1005,8 @@ bool clearly_above_residual(const Surface& surface, const Symmetry_relation& rel
   const std::size_t wanted = 4 * max_pairs;
   if (wanted == 0 || domain.size() <= 2 * wanted) return false;
   std::vector<std::size_t> sample;
-  for (std::size_t i = 0; i < domain.size(); i += domain.size() / wanted) sample.push_back(domain[i]);
+  for (std::size_t i = 0; i < domain.size(); i += domain.size() / wanted)
+    sample.push_back(domain[i]);
   std::vector<std::size_t> passed;
   std::vector<Vector> images;
   verified_vertices(surface, Symmetry_test(surface, relation, false, tolerance, cos_normal), sample,

@@ -38,7 +38,7 @@ TEST(DeformationEnergy, TheMatrixIsTheEnergyItsTermsAddUpTo) {
     for (Eigen::Index i = 0; i < x.size(); ++i) x(i) = coordinate(random);
     auto gradient = [&](std::size_t t) {
       Eigen::Vector3d d = Eigen::Vector3d::Zero();
-      for (int k = 0; k < 4; ++k) d += x(Eigen::Index(mesh.tets[t][std::size_t(k)])) * g[t].grad[std::size_t(k)];
+      for (std::size_t k = 0; k < 4; ++k) d += x(Eigen::Index(mesh.tets[t][k])) * g[t].grad[k];
       return d;
     };
     double energy = 0;

@@ -175,7 +175,9 @@ TEST(Fold_repair_in_resizing, ARepairReplacesAFailureAndChangesNothingElse) {
   options.protective_mesh.target_tets = 8000;
   options.contrast = 1e4;  // stiff spheres: the free tetrahedra beside them turn over
   options.retries = 0;
-  options.log = [&](const std::string& message) { repairs += message.rfind("fold repair", 0) == 0; };
+  options.log = [&](const std::string& message) {
+    repairs += message.rfind("fold repair", 0) == 0;
+  };
   CAR::Model_resizer resizer(scene.soup.points, triangles, importance, options);
   CAR::Resizing_options without = options;
   without.repair_folds = false;
