@@ -34,6 +34,20 @@ Tet_gradients tet_gradients(const Protective_mesh& mesh, const std::array<std::s
   return g;
 }
 
+Vertex_tetrahedra vertex_tetrahedra(const std::vector<std::array<std::size_t, 4>>& tets,
+                                    std::size_t vertices) {
+  Vertex_tetrahedra r;
+  r.first.assign(vertices + 1, 0);
+  for (const auto& t : tets)
+    for (std::size_t v : t) ++r.first[v + 1];
+  for (std::size_t v = 0; v < vertices; ++v) r.first[v + 1] += r.first[v];
+  r.around.resize(r.first[vertices]);
+  std::vector<std::size_t> next(r.first.begin(), r.first.end() - 1);
+  for (std::size_t t = 0; t < tets.size(); ++t)
+    for (int k = 0; k < 4; ++k) r.around[next[tets[t][std::size_t(k)]]++] = {t, k};
+  return r;
+}
+
 namespace {
 
 using Column = std::vector<std::pair<int, double>>;
@@ -67,17 +81,7 @@ Eigen::SparseMatrix<double> content_and_smoothness_matrix(
     const std::vector<double>& smoothness_weight, double lambda) {
   const std::size_t n = mesh.points.size();
   const auto& tets = mesh.tets;
-  // the tetrahedra around each vertex, with the vertex's slot in each
-  std::vector<std::size_t> first(n + 1, 0);
-  for (const auto& t : tets)
-    for (std::size_t v : t) ++first[v + 1];
-  for (std::size_t v = 0; v < n; ++v) first[v + 1] += first[v];
-  std::vector<std::pair<std::size_t, int>> around(first[n]);
-  {
-    std::vector<std::size_t> next(first.begin(), first.end() - 1);
-    for (std::size_t t = 0; t < tets.size(); ++t)
-      for (int k = 0; k < 4; ++k) around[next[tets[t][std::size_t(k)]]++] = {t, k};
-  }
+  const auto [first, around] = vertex_tetrahedra(tets, n);
   auto slot_in = [&](std::size_t t, std::size_t v) {
     const auto& q = tets[t];
     return int(std::find(q.begin(), q.end(), v) - q.begin());  // 4: not there

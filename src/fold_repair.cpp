@@ -7,6 +7,7 @@
 // = a . p + c, and lifting a vertex's tetrahedra to a floor a least-squares
 // problem in p with one row per tetrahedron below the floor.
 #include <CGAL/Content_aware_resizing_3/fold_repair.h>
+#include <CGAL/Content_aware_resizing_3/internal/deformation_energy.h>
 #include <CGAL/Content_aware_resizing_3/internal/eigen_conversions.h>
 
 #include <Eigen/Dense>
@@ -51,7 +52,8 @@ Linear_det det_of_vertex(const Protective_mesh& mesh, const std::vector<Vec3>& x
 class Fold_repairer {
  public:
   Fold_repairer(const Protective_mesh& mesh, std::vector<Vec3>& x, const Fold_repair_options& o)
-      : m_mesh(mesh), m_x(x), m_options(o), m_incident(mesh.points.size()),
+      : m_mesh(mesh), m_x(x), m_options(o),
+        m_incident(internal::vertex_tetrahedra(mesh.tets, mesh.points.size())),
         m_rest_volume(mesh.tets.size()), m_in_set(mesh.points.size(), false) {
     double rest = 0, deformed = 0;
     for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
@@ -60,7 +62,6 @@ class Fold_repairer {
                                        mesh.points[q[3]]);
       rest += m_rest_volume[t];
       deformed += volume(t);  // the box's volume, folds or not
-      for (int k = 0; k < 4; ++k) m_incident[q[std::size_t(k)]].push_back({t, k});
     }
     m_floor = o.det_floor * deformed / rest;
   }
@@ -98,10 +99,10 @@ class Fold_repairer {
       std::vector<std::size_t> grown = m_set;
       std::vector<bool> in_grown = m_in_set;
       for (std::size_t v : m_set)
-        for (const auto& [t, k] : m_incident[v])
+        for (const auto& [t, k] : incident(v))
           if (!(det(t) >= m_floor))
             for (std::size_t w : m_mesh.tets[t])
-              for (const auto& [u, slot] : m_incident[w])
+              for (const auto& [u, slot] : incident(w))
                 for (std::size_t z : m_mesh.tets[u])
                   if (!in_grown[z]) {
                     in_grown[z] = true;
@@ -115,10 +116,17 @@ class Fold_repairer {
   }
 
  private:
-  struct Incidence {
-    std::size_t tet;
-    int slot;
+  struct Range {  // of (tetrahedron, slot) pairs
+    const std::pair<std::size_t, int>* b;
+    const std::pair<std::size_t, int>* e;
+    const std::pair<std::size_t, int>* begin() const { return b; }
+    const std::pair<std::size_t, int>* end() const { return e; }
   };
+  // the tetrahedra around v, each with v's slot in it
+  Range incident(std::size_t v) const {
+    const auto& r = m_incident;
+    return {r.around.data() + r.first[v], r.around.data() + r.first[v + 1]};
+  }
 
   double volume(std::size_t t) const {
     const auto& q = m_mesh.tets[t];
@@ -136,7 +144,7 @@ class Fold_repairer {
   double lowest_det_around_set() const {
     double lowest = std::numeric_limits<double>::infinity();
     for (std::size_t v : m_set)
-      for (const auto& [t, k] : m_incident[v]) {
+      for (const auto& [t, k] : incident(v)) {
         const double d = det(t);
         if (std::isnan(d)) return d;  // worse than any number
         lowest = std::min(lowest, d);
@@ -150,7 +158,7 @@ class Fold_repairer {
   void relax(std::size_t v) {
     std::vector<Linear_det> dets;
     double scale = 0;  // |a|^2 ~ 1 / edge length^2: what "near" is measured in
-    for (const auto& [t, k] : m_incident[v]) {
+    for (const auto& [t, k] : incident(v)) {
       dets.push_back(det_of_vertex(m_mesh, m_x, t, k, m_rest_volume[t]));
       scale += dets.back().a.squaredNorm();
     }
@@ -201,7 +209,7 @@ class Fold_repairer {
   const Protective_mesh& m_mesh;
   std::vector<Vec3>& m_x;
   Fold_repair_options m_options;
-  std::vector<std::vector<Incidence>> m_incident;
+  internal::Vertex_tetrahedra m_incident;
   std::vector<double> m_rest_volume;
   double m_floor = 0;
   std::vector<bool> m_in_set;

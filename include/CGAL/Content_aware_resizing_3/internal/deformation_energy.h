@@ -15,6 +15,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -27,6 +28,17 @@ struct Tet_gradients {
   std::array<Eigen::Vector3d, 4> grad;
   double volume;
 };
+
+/// The tetrahedra around each vertex, each with the vertex's slot in it
+/// (0-3): those of vertex v are `around[first[v]]` to `around[first[v + 1] - 1]`.
+struct Vertex_tetrahedra {
+  std::vector<std::size_t> first;
+  std::vector<std::pair<std::size_t, int>> around;
+};
+
+/// the tetrahedra around each of the `vertices` vertices of `tets`
+Vertex_tetrahedra vertex_tetrahedra(const std::vector<std::array<std::size_t, 4>>& tets,
+                                    std::size_t vertices);
 
 /// the gradients of tetrahedron `t` (vertex indices) of `mesh` at rest
 Tet_gradients tet_gradients(const Protective_mesh& mesh, const std::array<std::size_t, 4>& t);
