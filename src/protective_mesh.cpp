@@ -3,14 +3,13 @@
 //
 // The only translation unit that instantiates Mesh_3 (about 100 s and 4 GB to
 // compile); everything downstream sees plain arrays.
+#include <CGAL/Content_aware_resizing_3/internal/nearest_point_tree.h>
 #include <CGAL/Content_aware_resizing_3/protective_mesh.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Mesh_complex_3_in_triangulation_3.h>
 #include <CGAL/Mesh_criteria_3.h>
 #include <CGAL/Mesh_triangulation_3.h>
-#include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
-#include <CGAL/Search_traits_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/make_mesh_3.h>
 
@@ -57,42 +56,28 @@ Box_surface triangulated_box(const Axis_box& b) {
   return m;
 }
 
-// Distance to the nearest of a set of points (k-d tree).
-class Nearest_distance {
- public:
-  explicit Nearest_distance(const std::vector<Point>& points)
-      : m_tree(points.begin(), points.end()) {
-    // CGAL's Kd_tree::build() requires points (it reads the first one): a
-    // model with no important vertex has none to refine towards
-    if (!points.empty()) m_tree.build();
-  }
-  bool empty() const { return m_tree.size() == 0; }
-  double operator()(const Point& p) const {
-    Search search(m_tree, p, 1);
-    return std::sqrt(search.begin()->second);
-  }
-
- private:
-  using Traits = Search_traits_3<K>;
-  using Search = Orthogonal_k_neighbor_search<Traits>;
-  typename Search::Tree m_tree;
-};
-
 // Element size: coarse far away, finer within reach of the model, finest at
 // important samples, growing linearly with distance (the grading).
 struct Sizing {
-  std::shared_ptr<Nearest_distance> to_model, to_important;
+  std::shared_ptr<const internal::Nearest_point_tree> to_model, to_important;
   double coarse = 1, model_size = 1, important_size = 1, grading = 0.5;
 
   double operator()(const Point& p) const {
-    double h = coarse;
-    if (!to_model->empty()) h = std::min(h, model_size + grading * (*to_model)(p));
-    if (!to_important->empty()) h = std::min(h, important_size + grading * (*to_important)(p));
-    return h;
+    const Vec3 q{p.x(), p.y(), p.z()};
+    return graded(*to_model, model_size, q, graded(*to_important, important_size, q, coarse));
   }
   template <typename Index>
   double operator()(const Point& p, int, const Index&) const {
     return (*this)(p);
+  }
+  // the smaller of `h` and `size` graded by the distance to the nearest
+  // point: the search stops where the graded size reaches `h` (Mesh_3 asks
+  // about 180000 times for a 50k-tet mesh, mostly far from the model)
+  double graded(const internal::Nearest_point_tree& points, double size, const Vec3& q,
+                double h) const {
+    if (points.empty() || !(size < h)) return h;
+    const double reach = (h - size) / grading;
+    return std::min(h, size + grading * std::sqrt(points.squared_distance(q, reach * reach)));
   }
 };
 
@@ -115,8 +100,10 @@ void fit_sizing_to_tet_count(Sizing& s, const Axis_box& box, std::size_t target,
         const Point p(box.min[0] + (i + 0.5) / n * box.extent(0),
                       box.min[1] + (j + 0.5) / n * box.extent(1),
                       box.min[2] + (k + 0.5) / n * box.extent(2));
-        d_model.push_back(s.to_model->empty() ? 1e300 : (*s.to_model)(p));
-        d_imp.push_back(s.to_important->empty() ? 1e300 : (*s.to_important)(p));
+        const Vec3 q{p.x(), p.y(), p.z()};
+        d_model.push_back(s.to_model->empty() ? 1e300 : std::sqrt(s.to_model->squared_distance(q)));
+        d_imp.push_back(s.to_important->empty() ? 1e300
+                                                : std::sqrt(s.to_important->squared_distance(q)));
       }
   const double cell_volume = box.extent(0) * box.extent(1) * box.extent(2) / (n * n * n);
   auto expected_tets = [&](double coarse) {
@@ -244,10 +231,10 @@ Protective_mesh make_protective_mesh(const Axis_box& box, double model_diagonal,
   int exponent = 0;
   std::frexp(box.diagonal(), &exponent);
   const double to_unit = std::ldexp(1.0, 1 - exponent), from_unit = std::ldexp(1.0, exponent - 1);
-  auto unit_point = [&](const Vec3& p) {
-    return Point(p[0] * to_unit, p[1] * to_unit, p[2] * to_unit);
+  auto unit_point = [&](const Vec3& p) -> Vec3 {
+    return {p[0] * to_unit, p[1] * to_unit, p[2] * to_unit};
   };
-  std::vector<Point> model_points, important_points;
+  std::vector<Vec3> model_points, important_points;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     model_points.push_back(unit_point(samples[i]));
     if (sample_importance[i] >= 0.5) important_points.push_back(model_points.back());
@@ -263,8 +250,8 @@ Protective_mesh make_protective_mesh(const Axis_box& box, double model_diagonal,
   }
 
   Sizing sizing;
-  sizing.to_model = std::make_shared<Nearest_distance>(model_points);
-  sizing.to_important = std::make_shared<Nearest_distance>(important_points);
+  sizing.to_model = std::make_shared<const internal::Nearest_point_tree>(model_points);
+  sizing.to_important = std::make_shared<const internal::Nearest_point_tree>(important_points);
   sizing.grading = options.grading;
   fit_sizing_to_tet_count(sizing, unit_box, options.target_tets, options.refinement);
   Box_surface surface = triangulated_box(unit_part);

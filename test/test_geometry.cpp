@@ -1,5 +1,6 @@
 // Copyright (c) 2026 The Content_aware_resizing_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Content_aware_resizing_3/internal/nearest_point_tree.h>
 #include <CGAL/Content_aware_resizing_3/internal/plain_off.h>
 #include <CGAL/Content_aware_resizing_3/model_io.h>
 #include <CGAL/Content_aware_resizing_3/quality.h>
@@ -279,4 +280,39 @@ TEST(Geometry, TriangleSamplesCoverSliversAtTheCostOfTheirLength) {
   EXPECT_NEAR(total, 0.5 * std::hypot(0.8, 0.1), 1e-12);
   EXPECT_GT(count, 100u);
   EXPECT_LT(count, 300u);
+}
+
+// Against brute force: clustered points with duplicates, a flat set (one
+// extent zero, so that splits see equal coordinates), and queries inside,
+// far outside and on the points; `bound` caps the answer and nothing else.
+TEST(NearestPointTree, FindsTheNearestPointExactlyAndStopsAtTheBound) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  std::vector<CAR::Vec3> clustered, flat;
+  for (int i = 0; i < 3000; ++i) {
+    const double s = i % 3 == 0 ? 1.0 : 0.05;  // two dense clusters in a sparse cloud
+    const double c = i % 3 == 1 ? 0.5 : -0.5;
+    clustered.push_back({c + s * unit(random), s * unit(random), s * unit(random)});
+    if (i % 10 == 0) clustered.push_back(clustered.back());
+    flat.push_back({unit(random), unit(random), 0.25});
+  }
+  for (const auto* points : {&clustered, &flat}) {
+    const CAR::internal::Nearest_point_tree tree(*points);
+    ASSERT_FALSE(tree.empty());
+    for (int k = 0; k < 2000; ++k) {
+      const double reach = k % 2 ? 1.0 : 4.0;
+      CAR::Vec3 q{reach * unit(random), reach * unit(random), reach * unit(random)};
+      if (k % 7 == 0) q = (*points)[std::size_t(k) % points->size()];
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const CAR::Vec3& p : *points)
+        nearest = std::min(nearest, std::pow(p[0] - q[0], 2) + std::pow(p[1] - q[1], 2) +
+                                        std::pow(p[2] - q[2], 2));
+      ASSERT_EQ(tree.squared_distance(q), nearest);
+      const double bound = 0.01 * double(k % 50);
+      ASSERT_EQ(tree.squared_distance(q, bound), std::min(nearest, bound));
+    }
+  }
+  EXPECT_TRUE(CAR::internal::Nearest_point_tree({}).empty());
+  const CAR::internal::Nearest_point_tree single({{1, 2, 3}});
+  EXPECT_EQ(single.squared_distance({1, 2, 5}), 4.0);
 }
