@@ -195,9 +195,10 @@ Child run_child(const std::vector<std::string>& args) {
 const std::vector<std::string> stages{"read",     "saliency", "vulnerability", "symmetry",
                                       "tetmesh",  "transfer", "embed",         "factor",
                                       "solve",    "interpolate", "write",      "total"};
-// the paper's initialisation: everything between reading and solving
-const std::vector<std::string> init_stages{"saliency", "vulnerability", "symmetry", "tetmesh",
-                                           "transfer", "embed",         "factor"};
+// the paper's initialisation: everything between reading and solving;
+// "analysis" is the wall time of saliency, vulnerability and symmetry,
+// which run side by side
+const std::vector<std::string> init_stages{"analysis", "tetmesh", "transfer", "embed", "factor"};
 
 // car_resize's medians over `runs`: the stages, their initialisation sum
 // ("init"), the wall time, the peak memory; the tets, retries and threads of

@@ -1,5 +1,6 @@
 // Copyright (c) 2026 The Content_aware_resizing_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Content_aware_resizing_3/internal/concurrently.h>
 #include <CGAL/Content_aware_resizing_3/internal/nearest_point_tree.h>
 #include <CGAL/Content_aware_resizing_3/internal/plain_off.h>
 #include <CGAL/Content_aware_resizing_3/model_io.h>
@@ -11,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -315,4 +317,34 @@ TEST(NearestPointTree, FindsTheNearestPointExactlyAndStopsAtTheBound) {
   EXPECT_TRUE(CAR::internal::Nearest_point_tree({}).empty());
   const CAR::internal::Nearest_point_tree single({{1, 2, 3}});
   EXPECT_EQ(single.squared_distance({1, 2, 5}), 4.0);
+}
+
+// Both stages always run to the end, and of two errors the first stage's
+// is the one thrown, as when they run one after the other.
+TEST(Concurrently, RunsBothAndThrowsAsInSequence) {
+  int done = 0;
+  std::atomic<int> ran{0};
+  CAR::internal::concurrently([&] { done += 1, ++ran; }, [&] { ++ran; });
+  EXPECT_EQ(ran, 2);
+  EXPECT_EQ(done, 1);
+  for (int k = 0; k < 20; ++k) {  // whichever ends first
+    ran = 0;
+    try {
+      CAR::internal::concurrently(
+          [&] {
+            ++ran;
+            throw CAR::Input_error("first");
+          },
+          [&] {
+            ++ran;
+            throw std::runtime_error("second");
+          });
+      FAIL() << "no error";
+    } catch (const CAR::Input_error& e) {
+      EXPECT_STREQ(e.what(), "first");
+    }
+    EXPECT_EQ(ran, 2);
+  }
+  EXPECT_THROW(CAR::internal::concurrently([] {}, [] { throw std::runtime_error("second"); }),
+               std::runtime_error);
 }

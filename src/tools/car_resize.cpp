@@ -3,6 +3,7 @@
 //
 // car_resize: content-aware resizing of a model file. Exit 0 on success, 2 for
 // bad usage or input, 1 when no valid result could be made.
+#include <CGAL/Content_aware_resizing_3/internal/concurrently.h>
 #include <CGAL/Content_aware_resizing_3/model_importance.h>
 #include <CGAL/Content_aware_resizing_3/model_io.h>
 #include <CGAL/Content_aware_resizing_3/model_resizer.h>
@@ -19,10 +20,12 @@
 
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <optional>
 
 #include "cache.h"
@@ -57,12 +60,18 @@ constexpr std::size_t pairs_per_relation = 2000;
 
 // The relations to keep: the user's (weight 1), then the detected ones,
 // weighted by the importance of their support.
-std::vector<CAR::Symmetry_relation> model_symmetries(
-    const CAR::cli::Options& o, const CAR::Polygon_soup& soup,
-    const std::vector<std::array<std::size_t, 3>>& triangles,
-    const std::vector<std::size_t>& component, std::size_t components,
-    const std::vector<double>& importance, const CAR::Progress& progress) {
-  std::vector<CAR::Symmetry_relation> relations;
+// The relations the user gave and, with --symmetry auto, those detected,
+// not yet weighted: the importance they are weighted by is measured beside
+// the detection.
+struct Model_relations {
+  std::vector<CAR::Symmetry_relation> given, detected;
+};
+
+Model_relations model_relations(const CAR::cli::Options& o, const CAR::Polygon_soup& soup,
+                                const std::vector<std::array<std::size_t, 3>>& triangles,
+                                const std::vector<std::size_t>& component, std::size_t components,
+                                const CAR::Progress& progress) {
+  Model_relations relations;
   for (const auto& plane : o.reflections) {
     CAR::Symmetry_relation r;
     const double length = std::hypot(plane[0], plane[1], plane[2]);
@@ -72,18 +81,16 @@ std::vector<CAR::Symmetry_relation> model_symmetries(
                               pairs_per_relation);
     if (r.pairs.empty())
       throw CAR::Input_error("--reflect: no vertex has its mirror image on the model");
-    relations.push_back(std::move(r));
+    relations.given.push_back(std::move(r));
   }
   for (const auto& [a, b] : o.rigid_pairs)
-    relations.push_back(CAR::fit_rigid_pair(soup.points,
-                                            CAR::cli::select_region(a, soup, component, components),
-                                            CAR::cli::select_region(b, soup, component, components)));
+    relations.given.push_back(
+        CAR::fit_rigid_pair(soup.points, CAR::cli::select_region(a, soup, component, components),
+                            CAR::cli::select_region(b, soup, component, components)));
   if (o.detect_symmetry) {
     CAR::Symmetry_detection_options detection;
     detection.progress = progress;
-    auto detected = CAR::detect_symmetries(soup.points, triangles, detection);
-    CAR::weight_by_importance(detected, importance);
-    for (auto& r : detected) relations.push_back(std::move(r));
+    relations.detected = CAR::detect_symmetries(soup.points, triangles, detection);
   }
   return relations;
 }
@@ -400,8 +407,13 @@ struct Step_record {
 int run(const CAR::cli::Options& o) {
   const auto start = Clock::now();
   CAR::cli::Progress_printer printer(std::cerr, ::isatty(STDERR_FILENO) == 1, o.quiet);
-  auto log = [&](const std::string& stage) { printer.stage(stage); };
+  std::mutex printing;  // the importance analysis and the symmetry detection run side by side
+  auto log = [&](const std::string& stage) {
+    const std::lock_guard<std::mutex> lock(printing);
+    printer.stage(stage);
+  };
   const CAR::Progress progress = [&](const std::string& stage, double fraction) {
+    const std::lock_guard<std::mutex> lock(printing);
     printer.progress(stage, fraction);
   };
   CAR::Importance_options importance_options = o.importance;
@@ -470,18 +482,45 @@ int run(const CAR::cli::Options& o) {
   // a cached analysis serves every target: vulnerability to any stretch
   const std::optional<CAR::Vec3> analysis_scale =
       o.have_scale && o.cache_dir.empty() ? std::optional<CAR::Vec3>(o.scale) : std::nullopt;
-  if (!cached && o.importance.source != CAR::Importance_source::user) log("analysing importance");
-  const CAR::Model_importance importance =
-      cached ? cached->importance
-             : CAR::compute_model_importance(soup.points, faces.triangles, analysis_scale, user,
-                                             importance_options);
-  if (!cached && o.detect_symmetry) log("detecting symmetry");
-  t0 = Clock::now();
-  const auto symmetries =
-      cached ? cached->symmetries
-             : model_symmetries(o, soup, faces.triangles, component, components,
-                                importance.importance, progress);
-  const double symmetry_seconds = seconds_since(t0);
+  // The importance analysis and the symmetries, which do not depend on each
+  // other, run side by side: each has sequential parts that leave a core
+  // idle (bunny00 Loop 1, 302k faces: 3.5 -> X s; bench/RESULTS.md). The
+  // detection's progress shows once the analysis is done.
+  CAR::Model_importance importance;
+  std::vector<CAR::Symmetry_relation> symmetries;
+  double symmetry_seconds = 0, analysis_seconds = 0;
+  if (cached) {
+    importance = cached->importance;
+    symmetries = cached->symmetries;
+  } else {
+    const bool analysing = o.importance.source != CAR::Importance_source::user;
+    if (analysing || o.detect_symmetry)
+      log(analysing && o.detect_symmetry ? "analysing importance and detecting symmetry"
+          : analysing                    ? "analysing importance"
+                                         : "detecting symmetry");
+    std::atomic<bool> analysed{false};
+    const CAR::Progress detection_progress = [&](const std::string& stage, double fraction) {
+      if (analysed) progress(stage, fraction);
+    };
+    Model_relations relations;
+    const auto start_analysis = Clock::now();
+    CAR::internal::concurrently(
+        [&] {
+          importance = CAR::compute_model_importance(soup.points, faces.triangles, analysis_scale,
+                                                     user, importance_options);
+          analysed = true;
+        },
+        [&] {
+          const auto start_symmetry = Clock::now();
+          relations = model_relations(o, soup, faces.triangles, component, components,
+                                      detection_progress);
+          symmetry_seconds = seconds_since(start_symmetry);
+        });
+    analysis_seconds = seconds_since(start_analysis);
+    CAR::weight_by_importance(relations.detected, importance.importance);
+    symmetries = std::move(relations.given);
+    symmetries.insert(symmetries.end(), relations.detected.begin(), relations.detected.end());
+  }
   const std::size_t user_relations = o.reflections.size() + o.rigid_pairs.size();
 
   using CAR::cli::Json;
@@ -505,7 +544,8 @@ int run(const CAR::cli::Options& o) {
                      .set("read", read_seconds)
                      .set("saliency", importance.saliency_seconds)
                      .set("vulnerability", importance.vulnerability_seconds)
-                     .set("symmetry", symmetry_seconds);
+                     .set("symmetry", symmetry_seconds)
+                     .set("analysis", analysis_seconds);
   // the stage timings with the sizes that explain them, for --timings
   const auto write_timings = [&](std::size_t tets, int retries) {
     if (o.timings_file.empty()) return;

@@ -8,6 +8,7 @@
 #ifndef CGAL_CONTENT_AWARE_RESIZING_3_RESIZE_H
 #define CGAL_CONTENT_AWARE_RESIZING_3_RESIZE_H
 
+#include <CGAL/Content_aware_resizing_3/internal/concurrently.h>
 #include <CGAL/Content_aware_resizing_3/internal/named_parameters.h>
 #include <CGAL/Content_aware_resizing_3/model_importance.h>
 #include <CGAL/Content_aware_resizing_3/model_resizer.h>
@@ -89,14 +90,22 @@ class Resizer {
     std::vector<double> user;
     if (user_given)
       for (vertex_descriptor v : arrays.vertices) user.push_back(double(get(user_map, v)));
-    m_importance = compute_model_importance(arrays.points, arrays.triangles, analysis_scale, user,
-                                            importance_options);
+    auto analyse = [&] {
+      m_importance = compute_model_importance(arrays.points, arrays.triangles, analysis_scale,
+                                              user, importance_options);
+    };
     if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters,
                                                           internal_np::symmetries_t>::value) {
+      analyse();
       options.symmetries = get_parameter(np, internal_np::symmetries);
     } else if (options.symmetries.empty()) {
-      options.symmetries = detect_symmetries(arrays.points, arrays.triangles);
+      // independent of each other, and each with sequential parts
+      internal::concurrently(analyse, [&] {
+        options.symmetries = detect_symmetries(arrays.points, arrays.triangles);
+      });
       weight_by_importance(options.symmetries, m_importance.importance);
+    } else {
+      analyse();
     }
     m_resizer = std::make_unique<Model_resizer>(arrays.points, arrays.triangles,
                                                 m_importance.importance, options);
