@@ -16,6 +16,7 @@
 #include <CGAL/Simple_cartesian.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -126,10 +127,20 @@ class Surface {
     Vector point, normal;
     std::size_t face;
   };
-  /// the closest surface point to `x` if it lies within `radius`
-  std::optional<Closest> closest_within(const Vector& x, double radius) const {
+  /// where an earlier query near this one found its closest point: the
+  /// search starts from it and prunes at once. An ICP round moves each image
+  /// a little: bunny00 Loop 1's 41 candidates, 15 rounds each, took the
+  /// refinement stage 1.32 -> 1.08 s. The neighbours' closest points in a
+  /// growing patch are worse starts than the tree's own (0.20 -> 0.32 s).
+  using Hint = std::optional<Aabb_tree::Point_and_primitive_id>;
+  /// the closest surface point to `x` if it lies within `radius`; `hint`,
+  /// if given, starts the search and is set to what it found
+  std::optional<Closest> closest_within(const Vector& x, double radius,
+                                        Hint* hint = nullptr) const {
     const Kernel::Point_3 query(x(0), x(1), x(2));
-    const auto hit = m_tree.closest_point_and_primitive(query);
+    const auto hit = hint && *hint ? m_tree.closest_point_and_primitive(query, **hint)
+                                   : m_tree.closest_point_and_primitive(query);
+    if (hint) *hint = hit;
     const Vector c(hit.first.x(), hit.first.y(), hit.first.z());
     const std::size_t f = m_face[std::size_t(hit.second - m_triangles.begin())];
     if ((c - x).norm() > radius) return std::nullopt;
@@ -193,10 +204,12 @@ struct Symmetry_test {
         tolerance(tolerance),
         cos_normal(cos_normal) {}
 
-  /// the closest surface point to the image if `x` verifies
-  bool operator()(const Vector& x, const Vector& n, Vector* image = nullptr) const {
+  /// the closest surface point to the image if `x` verifies (`hint` as
+  /// for Surface::closest_within())
+  bool operator()(const Vector& x, const Vector& n, Vector* image = nullptr,
+                  Surface::Hint* hint = nullptr) const {
     const std::optional<Surface::Closest> c =
-        surface.closest_within(transformed(relation, x, inverse), tolerance);
+        surface.closest_within(transformed(relation, x, inverse), tolerance, hint);
     if (!c || std::abs(c->normal.dot(linear * n)) < cos_normal) return false;
     if (image) *image = c->point;
     return true;
@@ -687,6 +700,9 @@ struct Verification {
   // their images (domain) and pre-images (image), refit, repeat
   void refine(Candidate& candidate, int rounds, std::size_t max_pairs) const {
     Symmetry_relation& relation = candidate.relation;
+    // where each sample's image found the surface in the previous round
+    std::vector<Surface::Hint> domain_hints(candidate.domain.size()),
+        image_hints(candidate.image.size());
     for (int round = 0; round < rounds; ++round) {
       const Symmetry_test forward(surface, relation, false, tolerance, cos_normal);
       const Symmetry_test backward(surface, relation, true, tolerance, cos_normal);
@@ -698,13 +714,13 @@ struct Verification {
       Vector snapped;
       for (std::size_t i = 0; i < candidate.domain.size(); i += stride) {
         const std::size_t v = samples.vertex[candidate.domain[i]];
-        if (forward(surface.position(v), surface.normal(v), &snapped))
+        if (forward(surface.position(v), surface.normal(v), &snapped, &domain_hints[i]))
           pairs.push_back({surface.points[v], to_vec3(snapped)});
       }
       if (relation.type == Symmetry_type::rigid)
         for (std::size_t i = 0; i < candidate.image.size(); i += stride) {
           const std::size_t v = samples.vertex[candidate.image[i]];
-          if (backward(surface.position(v), surface.normal(v), &snapped))
+          if (backward(surface.position(v), surface.normal(v), &snapped, &image_hints[i]))
             pairs.push_back({to_vec3(snapped), surface.points[v]});
         }
       if (pairs.size() < 3) return;
@@ -950,10 +966,11 @@ std::vector<std::array<Vec3, 2>> pairs_of(const std::vector<std::size_t>& vertic
   return pairs;
 }
 
-// the vertices among `vertices` that pass `test`, with their snapped images
+// the vertices among `vertices` that pass `test`, with their snapped images;
+// `hints`, if given, one per vertex, start the searches and are updated
 void verified_vertices(const Surface& surface, const Symmetry_test& test,
                        const std::vector<std::size_t>& vertices, std::vector<std::size_t>& passed,
-                       std::vector<Vector>& images) {
+                       std::vector<Vector>& images, std::vector<Surface::Hint>* hints = nullptr) {
   std::vector<char> passes(vertices.size(), 0);
   std::vector<Vector> image(vertices.size());
   tbb::parallel_for(tbb::blocked_range<std::size_t>(0, vertices.size()),
@@ -961,7 +978,8 @@ void verified_vertices(const Surface& surface, const Symmetry_test& test,
                       for (std::size_t i = range.begin(); i != range.end(); ++i) {
                         const std::size_t v = vertices[i];
                         if (surface.normal(v).squaredNorm() > 0)
-                          passes[i] = test(surface.position(v), surface.normal(v), &image[i]);
+                          passes[i] = test(surface.position(v), surface.normal(v), &image[i],
+                                           hints ? &(*hints)[i] : nullptr);
                       }
                     });
   passed.clear();
@@ -1080,16 +1098,24 @@ Welded welded(const std::vector<Vec3>& points,
               const std::vector<std::array<std::size_t, 3>>& triangles) {
   Welded w;
   w.copies.resize(points.size());
-  std::map<Vec3, std::size_t> first;
-  std::vector<std::size_t> representative(points.size());
+  // the vertices by position (then index), so that each run of one position
+  // starts with its lowest index, the representative; NaN has no order, so a
+  // non-finite vertex stays its own (the Surface rejects it if a triangle
+  // uses it). A sort, not a std::map: on bunny00 Loop 1's 150k vertices the
+  // sampling stage went 0.76 -> 0.59 s.
+  std::vector<std::size_t> representative(points.size()), by_position;
   for (std::size_t v = 0; v < points.size(); ++v) {
     const Vec3& p = points[v];
-    // NaN has no order; a non-finite vertex stays its own (the Surface
-    // rejects it if a triangle uses it)
-    const bool finite = std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
-    representative[v] = finite ? first.emplace(p, v).first->second : v;
-    w.copies[representative[v]].push_back(v);
+    representative[v] = v;
+    if (std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2])) by_position.push_back(v);
   }
+  tbb::parallel_sort(by_position.begin(), by_position.end(), [&](std::size_t a, std::size_t b) {
+    return points[a] < points[b] || (!(points[b] < points[a]) && a < b);
+  });
+  for (std::size_t i = 1; i < by_position.size(); ++i)
+    if (!(points[by_position[i - 1]] < points[by_position[i]]))
+      representative[by_position[i]] = representative[by_position[i - 1]];
+  for (std::size_t v = 0; v < points.size(); ++v) w.copies[representative[v]].push_back(v);
   for (const auto& t : triangles) {
     std::array<std::size_t, 3> r;
     for (int k = 0; k < 3; ++k)
@@ -1200,11 +1226,12 @@ void refit_to_surface(const Surface& surface, Symmetry_relation& relation, doubl
                       double cos_normal) {
   constexpr int rounds = 50;
   constexpr std::size_t fit_pairs = 4000;
+  std::vector<Surface::Hint> hints(surface.used.size());
   for (int round = 0; round < rounds; ++round) {
     std::vector<std::size_t> passed;
     std::vector<Vector> images;
     verified_vertices(surface, Symmetry_test(surface, relation, false, absolute, cos_normal),
-                      surface.used, passed, images);
+                      surface.used, passed, images, &hints);
     if (passed.size() < 3) break;
     const Symmetry_relation before = relation;
     fit_transformation(relation, pairs_of(passed, images, surface.points, fit_pairs));
