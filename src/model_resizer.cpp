@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <tuple>
@@ -421,7 +423,25 @@ struct Model_resizer::Impl {
     log("factorisation");
     const auto t0 = std::chrono::steady_clock::now();
     solver = make_solver(schedule(), options.contrast);
+    retry_solvers.clear();
     timings.factor = seconds_since(t0);
+  }
+  // The retries' solvers, each built by the first resize() that needs it and
+  // kept for the next targets until a setter changes the settings: a model
+  // too stiff to follow the box at the full contrast (bunny00 Loop 1)
+  // retries on every target, and each retry factorised its system again
+  // (0.5 s on 47k tets). resize() is const and may run in several threads.
+  mutable std::mutex retry_mutex;
+  mutable std::vector<std::shared_ptr<const Resizing_solver>> retry_solvers;  // by attempt - 1
+  std::shared_ptr<const Resizing_solver> retry_solver(int attempt) const {
+    const std::lock_guard<std::mutex> lock(retry_mutex);
+    if (retry_solvers.size() < std::size_t(attempt)) retry_solvers.resize(std::size_t(attempt));
+    std::shared_ptr<const Resizing_solver>& kept = retry_solvers[std::size_t(attempt - 1)];
+    if (!kept) {
+      log("retry " + std::to_string(attempt) + ": factorisation");
+      kept = make_solver(retry_options(attempt), retry_contrast(attempt));
+    }
+    return kept;
   }
   // A turned region needs rotation-aware local steps: with pure-scale
   // targets the space around it can only shear, which folds tetrahedra
@@ -855,6 +875,7 @@ Update_cost Model_resizer::set_region_targets(std::vector<Region_target> targets
     m.region_targets = std::move(targets);
     const Solver_options s = m.schedule();
     m.solver->set_schedule(s.steps, s.iterations, s.rotations);
+    m.retry_solvers.clear();  // built for the old schedule
     return Update_cost::re_solve;
   }
   m.rebuild_system([&] { m.region_targets = std::move(targets); }, false);
@@ -897,6 +918,7 @@ Update_cost Model_resizer::set_options(Resizing_options options) {
   }
   if (!new_system) {
     m.options = std::move(options);
+    m.retry_solvers.clear();  // the number of retries sets their contrasts
     return Update_cost::re_solve;
   }
   m.rebuild_system([&] { m.options = std::move(options); }, true);
@@ -1132,8 +1154,7 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
     // fold-free, its extent missed: kept should the retries fold
     if (!Impl::folded(result)) fallback = result;
     std::optional<Resizing_result> attempt_fallback;
-    result = m.solve_to_extent(*m.make_solver(m.retry_options(attempt), contrast), scale,
-                               attempt_fallback);
+    result = m.solve_to_extent(*m.retry_solver(attempt), scale, attempt_fallback);
     result.solves += solves;
     result.mesh.solve_seconds += seconds;
     result.mesh.linear_iterations += linear_iterations;

@@ -203,3 +203,41 @@ TEST(Fold_repair_in_resizing, ARepairReplacesAFailureAndChangesNothingElse) {
   std::cout << repaired_targets << " of 4 targets repaired\n";
   EXPECT_GT(repaired_targets, 0u);  // 3 of 4 when written
 }
+
+// A retry's system is factorised by the first target that needs it and kept:
+// the next targets reuse it, giving what a fresh resizer gives bit for bit,
+// until a setter sends it away.
+TEST(Retry_solvers, AreFactorisedOnceAndGiveWhatAFreshResizerGives) {
+  const CAR::Scene scene = CAR::make_barbell();
+  const auto triangles = CAR::triangulate_polygons(scene.soup).triangles;
+  std::vector<double> importance(scene.soup.points.size(), 0.0);
+  for (std::size_t v : scene.important_vertices()) importance[v] = 1;
+  CAR::Resizing_options options;
+  options.protective_mesh.target_tets = 8000;
+  options.contrast = 1e4;  // stiff spheres: the free tetrahedra beside them turn over
+  options.repair_folds = false;  // so that the folds go to the retries
+  int factorised = 0;
+  options.log = [&](const std::string& message) {
+    factorised += message.rfind("retry ", 0) == 0 &&
+                  message.find(": factorisation") != std::string::npos;
+  };
+  CAR::Model_resizer resizer(scene.soup.points, triangles, importance, options);
+  const CAR::Vec3 first{2, 1, 1.5}, second{1, 1, 2.5};  // both retry once
+  const CAR::Resizing_result a = resizer.resize(first);
+  ASSERT_GT(a.retries_used, 0);
+  EXPECT_EQ(factorised, a.retries_used);
+  factorised = 0;
+  const CAR::Resizing_result b = resizer.resize(second);
+  EXPECT_EQ(factorised, std::max(0, b.retries_used - a.retries_used));
+  factorised = 0;
+  EXPECT_EQ(resizer.resize(first).points, a.points);
+  EXPECT_EQ(factorised, 0);
+
+  CAR::Model_resizer fresh(scene.soup.points, triangles, importance, options);
+  EXPECT_EQ(fresh.resize(second).points, b.points);
+
+  ASSERT_EQ(resizer.set_options(options), CAR::Update_cost::re_solve);
+  factorised = 0;
+  EXPECT_EQ(resizer.resize(first).points, a.points);
+  EXPECT_EQ(factorised, a.retries_used);
+}

@@ -196,7 +196,10 @@ struct Prepared_space {
 /// \ingroup PkgContentAwareResizing3Ref
 /// @brief resizes one model to any number of targets: the protective mesh,
 /// the embedding and the factorisation are built once by the constructor;
-/// `resize()` only back-substitutes (unless it must retry after a fold).
+/// `resize()` only back-substitutes. A retry (after a fold, or an extent the
+/// model is too stiff to meet) needs a system of its own: the first target
+/// that needs it factorises it, and the resizer keeps it for the next
+/// targets until a setter changes the settings.
 ///
 /// What a change costs (each setter returns it):
 /// - a new target scale (`resize()`), new motions of the same regions
