@@ -484,7 +484,7 @@ int run(const CAR::cli::Options& o) {
       o.have_scale && o.cache_dir.empty() ? std::optional<CAR::Vec3>(o.scale) : std::nullopt;
   // The importance analysis and the symmetries, which do not depend on each
   // other, run side by side: each has sequential parts that leave a core
-  // idle (bunny00 Loop 1, 302k faces: 3.5 -> X s; bench/RESULTS.md). The
+  // idle (bunny00 Loop 1, 302k faces: 3.66 -> 2.94 s; bench/RESULTS.md). The
   // detection's progress shows once the analysis is done.
   CAR::Model_importance importance;
   std::vector<CAR::Symmetry_relation> symmetries;
