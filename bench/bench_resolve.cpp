@@ -4,7 +4,8 @@
 // Re-solve time for a new target on a prepared resizer, and quality on the
 // barbell (or a model file, with its automatic importance) against naive
 // scaling, printed as Markdown rows for bench/RESULTS.md. The first call for
-// a target is timed apart: it builds the systems of the retries it needs.
+// a target is timed apart: it builds the systems of the retries it needs
+// that no earlier target built.
 //   bench_resolve [TETS] [RUNS] [ITERATIONS] [MODEL]
 #include <CGAL/Content_aware_resizing_3/model_importance.h>
 #include <CGAL/Content_aware_resizing_3/model_io.h>

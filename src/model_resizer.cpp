@@ -15,7 +15,6 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <sstream>
 #include <tuple>
@@ -428,20 +427,20 @@ struct Model_resizer::Impl {
   }
   // The retries' solvers, each built by the first resize() that needs it and
   // kept for the next targets until a setter changes the settings: a model
-  // too stiff to follow the box at the full contrast (bunny00 Loop 1)
-  // retries on every target, and each retry factorised its system again
-  // (0.5 s on 47k tets). resize() is const and may run in several threads.
-  mutable std::mutex retry_mutex;
-  mutable std::vector<std::shared_ptr<const Resizing_solver>> retry_solvers;  // by attempt - 1
-  std::shared_ptr<const Resizing_solver> retry_solver(int attempt) const {
-    const std::lock_guard<std::mutex> lock(retry_mutex);
+  // too stiff to follow the box at the full contrast (bunny00 Loop 1) retries
+  // on most targets, and each retry factorised its system again (its first
+  // target 889 ms, the next re-solves 131-134 ms; bench/RESULTS.md). Like
+  // the solvers, which keep their factorisations' workspaces, resize() is
+  // not for concurrent calls.
+  mutable std::vector<std::unique_ptr<Resizing_solver>> retry_solvers;  // by attempt - 1
+  const Resizing_solver& retry_solver(int attempt) const {
     if (retry_solvers.size() < std::size_t(attempt)) retry_solvers.resize(std::size_t(attempt));
-    std::shared_ptr<const Resizing_solver>& kept = retry_solvers[std::size_t(attempt - 1)];
+    std::unique_ptr<Resizing_solver>& kept = retry_solvers[std::size_t(attempt - 1)];
     if (!kept) {
       log("retry " + std::to_string(attempt) + ": factorisation");
       kept = make_solver(retry_options(attempt), retry_contrast(attempt));
     }
-    return kept;
+    return *kept;
   }
   // A turned region needs rotation-aware local steps: with pure-scale
   // targets the space around it can only shear, which folds tetrahedra
@@ -1154,7 +1153,7 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
     // fold-free, its extent missed: kept should the retries fold
     if (!Impl::folded(result)) fallback = result;
     std::optional<Resizing_result> attempt_fallback;
-    result = m.solve_to_extent(*m.retry_solver(attempt), scale, attempt_fallback);
+    result = m.solve_to_extent(m.retry_solver(attempt), scale, attempt_fallback);
     result.solves += solves;
     result.mesh.solve_seconds += seconds;
     result.mesh.linear_iterations += linear_iterations;

@@ -71,13 +71,16 @@ struct Sizing {
     return (*this)(p);
   }
   // the smaller of `h` and `size` graded by the distance to the nearest
-  // point: the search stops where the graded size reaches `h` (Mesh_3 asks
-  // about 180000 times for a 50k-tet mesh, mostly far from the model)
+  // point: the search stops a little beyond where the graded size reaches
+  // `h`, so that a distance it returns below that bound is the exact one
+  // (Mesh_3 asks about 180000 times for a 50k-tet mesh, mostly far from the
+  // model)
   double graded(const internal::Nearest_point_tree& points, double size, const Vec3& q,
                 double h) const {
     if (points.empty() || !(size < h)) return h;
-    const double reach = (h - size) / grading;
-    return std::min(h, size + grading * std::sqrt(points.squared_distance(q, reach * reach)));
+    const double reach = (h - size) / grading, bound = reach * reach * (1 + 1e-12);
+    const double d2 = points.squared_distance(q, bound);
+    return d2 >= bound ? h : std::min(h, size + grading * std::sqrt(d2));
   }
 };
 
@@ -225,6 +228,8 @@ Protective_mesh make_protective_mesh(const Axis_box& box, double model_diagonal,
                                      const Protective_mesh_options& options) {
   if (!(options.refinement >= 1)) throw Input_error("refinement must be at least 1");
   if (options.target_tets < 100) throw Input_error("the protective mesh needs at least 100 tets");
+  if (!(options.grading >= 0) || !std::isfinite(options.grading))
+    throw Input_error("the grading of the protective mesh must be finite and not negative");
   // Mesh_3 is not scale-free (a model 1e-30 across crashed it), so it meshes
   // a copy scaled by a power of two, exact both ways, whose box diagonal
   // lies in [1, 2)

@@ -130,8 +130,9 @@ class Surface {
   /// where an earlier query near this one found its closest point: the
   /// search starts from it and prunes at once. An ICP round moves each image
   /// a little: bunny00 Loop 1's 41 candidates, 15 rounds each, took the
-  /// refinement stage 1.32 -> 1.08 s. The neighbours' closest points in a
-  /// growing patch are worse starts than the tree's own (0.20 -> 0.32 s).
+  /// refinement stage from 1.30-1.34 s to 1.08-1.26 s (three sessions;
+  /// bench/RESULTS.md). The neighbours' closest points in a growing patch
+  /// are worse starts than the tree's own (verification 0.20 -> 0.32 s).
   using Hint = std::optional<Aabb_tree::Point_and_primitive_id>;
   /// the closest surface point to `x` if it lies within `radius`; `hint`,
   /// if given, starts the search and is set to what it found

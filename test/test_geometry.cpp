@@ -18,6 +18,7 @@
 #include <fstream>
 #include <limits>
 #include <random>
+#include <thread>
 #include <tuple>
 
 #include "cgal_sample_data.h"
@@ -315,6 +316,10 @@ TEST(NearestPointTree, FindsTheNearestPointExactlyAndStopsAtTheBound) {
     }
   }
   EXPECT_TRUE(CAR::internal::Nearest_point_tree({}).empty());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const CAR::internal::Nearest_point_tree finite({{nan, 0, 0}, {0, 0, 3}, {0, nan, 0}});
+  EXPECT_EQ(finite.squared_distance({0, 0, 0}), 9.0);  // the points that are not numbers left out
+  EXPECT_TRUE(CAR::internal::Nearest_point_tree({{nan, nan, nan}}).empty());
   const CAR::internal::Nearest_point_tree single({{1, 2, 3}});
   EXPECT_EQ(single.squared_distance({1, 2, 5}), 4.0);
 }
@@ -327,6 +332,10 @@ TEST(Concurrently, RunsBothAndThrowsAsInSequence) {
   CAR::internal::concurrently([&] { done += 1, ++ran; }, [&] { ++ran; });
   EXPECT_EQ(ran, 2);
   EXPECT_EQ(done, 1);
+  // a stage's progress callback is promised to run on the thread that called it
+  std::thread::id first_thread;
+  CAR::internal::concurrently([&] { first_thread = std::this_thread::get_id(); }, [] {});
+  EXPECT_EQ(first_thread, std::this_thread::get_id());
   for (int k = 0; k < 20; ++k) {  // whichever ends first
     ran = 0;
     try {

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace CAR = CGAL::Content_aware_resizing_3;
@@ -142,4 +143,26 @@ TEST_F(Barbell_mesh, ImportanceReachesTheTetsAroundImportantParts) {
   std::size_t marked = 0;
   for (double w : mesh_importance) marked += w > 0;
   EXPECT_LT(marked, mesh->points.size() / 2);  // most of the space stays unimportant
+}
+
+// A grading below 0 would shrink the elements away from the model (and the
+// sizing's search bound with them): refused, like the other bad options.
+TEST(ProtectiveMeshOptions, BadOptionsAreInputErrors) {
+  const CAR::Axis_box box{{{-1, -1, -1}}, {{1, 1, 1}}};
+  const std::vector<CAR::Vec3> samples{{{0, 0, 0}}};
+  for (double grading : {-0.5, std::nan(""), std::numeric_limits<double>::infinity()}) {
+    CAR::Protective_mesh_options options;
+    options.target_tets = 300;
+    options.grading = grading;
+    EXPECT_THROW(CAR::make_protective_mesh(box, box.diagonal(), samples, {1.0}, options),
+                 CAR::Input_error);
+  }
+  CAR::Protective_mesh_options options;
+  options.target_tets = 300;
+  options.grading = 0;  // uniform sizes within each class
+  EXPECT_GT(CAR::make_protective_mesh(box, box.diagonal(), samples, {1.0}, options).tets.size(),
+            100u);
+  options.refinement = 0.5;
+  EXPECT_THROW(CAR::make_protective_mesh(box, box.diagonal(), samples, {1.0}, options),
+               CAR::Input_error);
 }

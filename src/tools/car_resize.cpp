@@ -484,8 +484,9 @@ int run(const CAR::cli::Options& o) {
       o.have_scale && o.cache_dir.empty() ? std::optional<CAR::Vec3>(o.scale) : std::nullopt;
   // The importance analysis and the symmetries, which do not depend on each
   // other, run side by side: each has sequential parts that leave a core
-  // idle (bunny00 Loop 1, 302k faces: 3.66 -> 2.94 s; bench/RESULTS.md). The
-  // detection's progress shows once the analysis is done.
+  // idle (bunny00 Loop 1, 302k faces, single runs: 3.5 -> 2.7 s). The
+  // analysis reports its progress; a detection still running when it is
+  // done then says so, and reports its own.
   CAR::Model_importance importance;
   std::vector<CAR::Symmetry_relation> symmetries;
   double symmetry_seconds = 0, analysis_seconds = 0;
@@ -498,7 +499,7 @@ int run(const CAR::cli::Options& o) {
       log(analysing && o.detect_symmetry ? "analysing importance and detecting symmetry"
           : analysing                    ? "analysing importance"
                                          : "detecting symmetry");
-    std::atomic<bool> analysed{false};
+    std::atomic<bool> analysed{false}, detected{false};
     const CAR::Progress detection_progress = [&](const std::string& stage, double fraction) {
       if (analysed) progress(stage, fraction);
     };
@@ -509,12 +510,14 @@ int run(const CAR::cli::Options& o) {
           importance = CAR::compute_model_importance(soup.points, faces.triangles, analysis_scale,
                                                      user, importance_options);
           analysed = true;
+          if (analysing && o.detect_symmetry && !detected) log("detecting symmetry");
         },
         [&] {
           const auto start_symmetry = Clock::now();
           relations = model_relations(o, soup, faces.triangles, component, components,
                                       detection_progress);
           symmetry_seconds = seconds_since(start_symmetry);
+          detected = true;
         });
     analysis_seconds = seconds_since(start_analysis);
     CAR::weight_by_importance(relations.detected, importance.importance);

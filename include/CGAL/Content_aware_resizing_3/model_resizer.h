@@ -199,7 +199,9 @@ struct Prepared_space {
 /// `resize()` only back-substitutes. A retry (after a fold, or an extent the
 /// model is too stiff to meet) needs a system of its own: the first target
 /// that needs it factorises it, and the resizer keeps it for the next
-/// targets until a setter changes the settings.
+/// targets until a setter changes the settings (so up to `retries` more
+/// systems, each as large as the first). `resize()` is const but not for
+/// concurrent calls: the factorisations keep their workspaces.
 ///
 /// What a change costs (each setter returns it):
 /// - a new target scale (`resize()`), new motions of the same regions

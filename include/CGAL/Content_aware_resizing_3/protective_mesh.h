@@ -68,9 +68,9 @@ struct Protective_mesh {
 /// `model_diagonal` is the length that `options` are relative to. `samples`
 /// are points on the model (its vertices and points on its faces);
 /// `sample_importance` holds a value in [0,1] for each.
-/// Throws `Input_error` if `options.refinement < 1` or
-/// `options.target_tets < 100`, and `Resizing_failure` if the mesh does not
-/// fill the box.
+/// Throws `Input_error` if `options.refinement < 1`,
+/// `options.target_tets < 100` or `options.grading` is negative or not
+/// finite, and `Resizing_failure` if the mesh does not fill the box.
 Protective_mesh make_protective_mesh(const Axis_box& box, double model_diagonal,
                                      const std::vector<Vec3>& samples,
                                      const std::vector<double>& sample_importance,

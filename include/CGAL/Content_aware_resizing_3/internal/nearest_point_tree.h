@@ -11,9 +11,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
-#include <numeric>
 #include <vector>
 
 namespace CGAL {
@@ -32,13 +32,18 @@ namespace internal {
 // unchanged (bench/RESULTS.md).
 class Nearest_point_tree {
  public:
+  /// the finite points of `points` (a coordinate that is not a number has no
+  /// place in the order the tree splits by)
+  /// @pre fewer than 2^32 points
   explicit Nearest_point_tree(const std::vector<Vec3>& points) {
-    if (points.empty()) return;
-    std::vector<std::uint32_t> order(points.size());
-    std::iota(order.begin(), order.end(), 0u);
-    m_nodes.reserve(4 * points.size() / leaf_size + 1);
+    std::vector<std::uint32_t> order;
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (std::isfinite(points[i][0]) && std::isfinite(points[i][1]) && std::isfinite(points[i][2]))
+        order.push_back(std::uint32_t(i));
+    if (order.empty()) return;
+    m_nodes.reserve(4 * order.size() / leaf_size + 1);
     m_nodes.resize(1);
-    build(points, order, 0, 0, points.size());
+    build(points, order, 0, 0, order.size());
     for (std::uint32_t i : order) m_points.push_back(points[i]);
   }
 
