@@ -206,7 +206,8 @@ struct Prepared_space {
 /// What a change costs (each setter returns it):
 /// - a new target scale (`resize()`), new motions of the same regions
 ///   (`set_region_targets()` with the same points and weights), new extent
-///   or retry options: back-substitution only;
+///   or retry options: back-substitution only (the setters drop the kept
+///   retry systems, which the next target that retries builds again);
 /// - regions with other points or weights, new importance (transferred
 ///   again to the same protective mesh), the contrast, the solver options,
 ///   the symmetry weight: the system is assembled and factorised again;
