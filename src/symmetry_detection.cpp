@@ -133,6 +133,8 @@ class Surface {
   /// refinement stage from 1.30-1.34 s to 1.08-1.26 s (three sessions;
   /// bench/RESULTS.md). The neighbours' closest points in a growing patch
   /// are worse starts than the tree's own (verification 0.20 -> 0.32 s).
+  /// Where two faces are equally close the hint's is kept, so a relation
+  /// may move slightly (the car, 2.0 long: one of ten, by 4e-5).
   using Hint = std::optional<Aabb_tree::Point_and_primitive_id>;
   /// the closest surface point to `x` if it lies within `radius`; `hint`,
   /// if given, starts the search and is set to what it found
