@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <set>
@@ -70,6 +71,29 @@ class Cube_mesh : public ::testing::Test {
   static CAR::Protective_mesh* mesh;
 };
 CAR::Protective_mesh* Cube_mesh::mesh = nullptr;
+
+// The barbell with its spheres important, and resizing options so stiff
+// (contrast 1e4 on 8000 tets) that the free tetrahedra beside the spheres
+// turn over: the folds the resizer's repair and retries deal with.
+struct Stiff_barbell {
+  CAR::Scene scene = CAR::make_barbell();
+  std::vector<std::array<std::size_t, 3>> triangles =
+      CAR::triangulate_polygons(scene.soup).triangles;
+  std::vector<double> importance = [this] {
+    std::vector<double> values(scene.soup.points.size(), 0.0);
+    for (std::size_t v : scene.important_vertices()) values[v] = 1;
+    return values;
+  }();
+  CAR::Resizing_options options = [] {
+    CAR::Resizing_options o;
+    o.protective_mesh.target_tets = 8000;
+    o.contrast = 1e4;
+    return o;
+  }();
+  CAR::Model_resizer resizer() const {
+    return CAR::Model_resizer(scene.soup.points, triangles, importance, options);
+  }
+};
 
 }  // namespace
 
@@ -166,19 +190,14 @@ TEST_F(Cube_mesh, AFoldFreeDeformationIsNotTouched) {
 // the same to the bit. (The repairs are told through the log: a repaired
 // correction step may be followed by solves that need none.)
 TEST(Fold_repair_in_resizing, ARepairReplacesAFailureAndChangesNothingElse) {
-  const CAR::Scene scene = CAR::make_barbell();
-  const auto triangles = CAR::triangulate_polygons(scene.soup).triangles;
-  std::vector<double> importance(scene.soup.points.size(), 0.0);
-  for (std::size_t v : scene.important_vertices()) importance[v] = 1;
+  Stiff_barbell barbell;
   std::size_t repairs = 0;
-  CAR::Resizing_options options;
-  options.protective_mesh.target_tets = 8000;
-  options.contrast = 1e4;  // stiff spheres: the free tetrahedra beside them turn over
+  CAR::Resizing_options& options = barbell.options;
   options.retries = 0;
   options.log = [&](const std::string& message) {
     repairs += message.rfind("fold repair", 0) == 0;
   };
-  CAR::Model_resizer resizer(scene.soup.points, triangles, importance, options);
+  CAR::Model_resizer resizer = barbell.resizer();
   CAR::Resizing_options without = options;
   without.repair_folds = false;
   std::size_t repaired_targets = 0;
@@ -208,20 +227,15 @@ TEST(Fold_repair_in_resizing, ARepairReplacesAFailureAndChangesNothingElse) {
 // the next targets reuse it, giving what a fresh resizer gives bit for bit,
 // until a setter sends it away.
 TEST(Retry_solvers, AreFactorisedOnceAndGiveWhatAFreshResizerGives) {
-  const CAR::Scene scene = CAR::make_barbell();
-  const auto triangles = CAR::triangulate_polygons(scene.soup).triangles;
-  std::vector<double> importance(scene.soup.points.size(), 0.0);
-  for (std::size_t v : scene.important_vertices()) importance[v] = 1;
-  CAR::Resizing_options options;
-  options.protective_mesh.target_tets = 8000;
-  options.contrast = 1e4;  // stiff spheres: the free tetrahedra beside them turn over
+  Stiff_barbell barbell;
+  CAR::Resizing_options& options = barbell.options;
   options.repair_folds = false;  // so that the folds go to the retries
   int factorised = 0;
   options.log = [&](const std::string& message) {
     factorised += message.rfind("retry ", 0) == 0 &&
                   message.find(": factorisation") != std::string::npos;
   };
-  CAR::Model_resizer resizer(scene.soup.points, triangles, importance, options);
+  CAR::Model_resizer resizer = barbell.resizer();
   const CAR::Vec3 first{2, 1, 1.5}, second{1, 1, 2.5};  // both retry once
   const CAR::Resizing_result a = resizer.resize(first);
   ASSERT_GT(a.retries_used, 0);
@@ -233,8 +247,7 @@ TEST(Retry_solvers, AreFactorisedOnceAndGiveWhatAFreshResizerGives) {
   EXPECT_EQ(resizer.resize(first).points, a.points);
   EXPECT_EQ(factorised, 0);
 
-  CAR::Model_resizer fresh(scene.soup.points, triangles, importance, options);
-  EXPECT_EQ(fresh.resize(second).points, b.points);
+  EXPECT_EQ(barbell.resizer().resize(second).points, b.points);  // a fresh resizer
 
   ASSERT_EQ(resizer.set_options(options), CAR::Update_cost::re_solve);
   factorised = 0;

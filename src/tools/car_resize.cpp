@@ -58,11 +58,9 @@ constexpr double symmetry_tolerance = 0.005;
 // enough to keep the symmetry rows a small part of the system.
 constexpr std::size_t pairs_per_relation = 2000;
 
-// The relations to keep: the user's (weight 1), then the detected ones,
-// weighted by the importance of their support.
-// The relations the user gave and, with --symmetry auto, those detected,
-// not yet weighted: the importance they are weighted by is measured beside
-// the detection.
+// The relations to keep: the user's (weight 1) and, with --symmetry auto,
+// the detected ones, which the caller weights by the importance of their
+// support once that is measured (beside the detection).
 struct Model_relations {
   std::vector<CAR::Symmetry_relation> given, detected;
 };

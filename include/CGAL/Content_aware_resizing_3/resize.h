@@ -90,15 +90,17 @@ class Resizer {
     std::vector<double> user;
     if (user_given)
       for (vertex_descriptor v : arrays.vertices) user.push_back(double(get(user_map, v)));
+    bool detect = false;
+    if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters,
+                                                          internal_np::symmetries_t>::value)
+      options.symmetries = get_parameter(np, internal_np::symmetries);
+    else
+      detect = options.symmetries.empty();
     auto analyse = [&] {
       m_importance = compute_model_importance(arrays.points, arrays.triangles, analysis_scale,
                                               user, importance_options);
     };
-    if constexpr (!CGAL::parameters::is_default_parameter<NamedParameters,
-                                                          internal_np::symmetries_t>::value) {
-      analyse();
-      options.symmetries = get_parameter(np, internal_np::symmetries);
-    } else if (options.symmetries.empty()) {
+    if (detect) {
       // independent of each other, and each with sequential parts
       internal::concurrently(analyse, [&] {
         options.symmetries = detect_symmetries(arrays.points, arrays.triangles);
