@@ -195,9 +195,11 @@ Child run_child(const std::vector<std::string>& args) {
 const std::vector<std::string> stages{"read",     "saliency", "vulnerability", "symmetry",
                                       "tetmesh",  "transfer", "embed",         "factor",
                                       "solve",    "interpolate", "write",      "total"};
-// the paper's initialisation: everything between reading and solving;
-// "analysis" is the wall time of saliency, vulnerability and symmetry,
-// which run side by side
+// the paper's initialisation: everything between reading and solving,
+// car_resize's "init" (its stages overlap: saliency, vulnerability and
+// symmetry run side by side, and the tet mesh, the embedding and the
+// transfer may run beside the symmetry); for builds without that key, the
+// sum of these, "analysis" being the wall time of the first three
 const std::vector<std::string> init_stages{"analysis", "tetmesh", "transfer", "embed", "factor"};
 
 // car_resize's medians over `runs`: the stages, their initialisation sum
@@ -229,9 +231,12 @@ Ours run_ours(const std::string& car_resize, const std::string& in, const std::s
     const Child child = run_child(args);
     if (child.status != 0) return ours;
     const std::string text = read_text(timings);
-    double init = 0;
     for (const std::string& s : stages) samples[s].push_back(json_number(text, s));
-    for (const std::string& s : init_stages) init += json_number(text, s);
+    double init = json_number(text, "init");
+    if (std::isnan(init)) {
+      init = 0;
+      for (const std::string& s : init_stages) init += json_number(text, s);
+    }
     samples["init"].push_back(init);
     wall.push_back(child.seconds);
     peak.push_back(json_number(text, "peak_memory_mb"));

@@ -26,9 +26,12 @@ Importance_samples sample_importance(const Polygon_soup& soup,
     for_each_triangle_sample(a, b, c, geometry.face_areas[f], spacing, true,
                              [&](const Vec3& x, double, const std::array<double, 3>& w) {
                                s.points.push_back(x);
-                               s.importance.push_back(w[0] * vertex_importance[t[0]] +
-                                                      w[1] * vertex_importance[t[1]] +
-                                                      w[2] * vertex_importance[t[2]]);
+                               // a mean of values in [0,1], but rounded: 1 + 1e-16
+                               // was an importance the prepared-space check refused
+                               s.importance.push_back(std::clamp(
+                                   w[0] * vertex_importance[t[0]] + w[1] * vertex_importance[t[1]] +
+                                       w[2] * vertex_importance[t[2]],
+                                   0.0, 1.0));
                              });
   }
   return s;
@@ -57,7 +60,8 @@ double mean_surface_importance(const std::vector<Vec3>& points,
     const auto& f = triangles[t];
     sum += g.face_areas[t] * (importance[f[0]] + importance[f[1]] + importance[f[2]]) / 3;
   }
-  return g.total_area > 0 ? sum / g.total_area : 0;
+  // a mean of values in [0,1], but rounded
+  return g.total_area > 0 ? std::clamp(sum / g.total_area, 0.0, 1.0) : 0;
 }
 
 // the triangles of every closed component, facing outward

@@ -1,6 +1,7 @@
 // Copyright (c) 2026 The Content_aware_resizing_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include <CGAL/Content_aware_resizing_3/internal/eigen_conversions.h>
+#include <CGAL/Content_aware_resizing_3/internal/nearest_point_tree.h>
 #include <CGAL/Content_aware_resizing_3/internal/used_vertices.h>
 #include <CGAL/Content_aware_resizing_3/fold_repair.h>
 #include <CGAL/Content_aware_resizing_3/importance_transfer.h>
@@ -222,6 +223,40 @@ bool is_global(const Symmetry_relation& r, const std::vector<Vec3>& points,
   find_symmetric_pairs(points, triangles, probe, 0.005, false, 1);
   const auto used = internal::used_vertices<Input_error>(points, triangles, "symmetry");
   return double(probe.support.size()) >= fraction * double(used.size());
+}
+
+// Whether a reflection on a mid-plane of the model's box might pass
+// is_global(): whether, for some mid-plane, `fraction` of an even sample of
+// the used vertices have a vertex within the pairing distance plus the mean
+// edge length (about how far a surface point lies from its nearest vertex)
+// of their mirror image. A cheap guess, not a bound: a detected plane up to
+// `axis_tolerance` off the mid-plane snaps to it, and long triangles leave
+// surface points farther from their vertices.
+bool may_be_global_about_a_mid_plane(const std::vector<Vec3>& points,
+                                     const std::vector<std::array<std::size_t, 3>>& triangles,
+                                     const Axis_box& box, double fraction) {
+  const auto used = internal::used_vertices<Input_error>(points, triangles, "the model");
+  std::vector<Vec3> used_points;
+  for (std::size_t v : used) used_points.push_back(points[v]);
+  if (used_points.empty()) return false;
+  double edges = 0;
+  for (const auto& t : triangles)
+    for (int k = 0; k < 3; ++k)
+      edges += (internal::vec(points[t[k]]) - internal::vec(points[t[(k + 1) % 3]])).norm();
+  const double reach = 0.005 * box.diagonal() + edges / (3.0 * double(triangles.size()));
+  const internal::Nearest_point_tree tree(used_points);
+  constexpr std::size_t samples = 2000;
+  const std::size_t stride = std::max<std::size_t>(1, used_points.size() / samples);
+  for (int a = 0; a < 3; ++a) {
+    std::size_t tested = 0, mirrored = 0;
+    for (std::size_t i = 0; i < used_points.size(); i += stride, ++tested) {
+      Vec3 image = used_points[i];
+      image[a] = 2 * box.center(a) - image[a];
+      mirrored += tree.squared_distance(image, 2 * reach * reach) <= reach * reach;
+    }
+    if (double(mirrored) >= fraction * double(tested)) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -672,6 +707,35 @@ void Model_resizer::Impl::adopt(Prepared_space prepared) {
   sample_embedding = std::move(prepared.samples);
   slice_embedding();
   mesh_importance = std::move(prepared.mesh_importance);
+}
+
+Prepared_space Model_resizer::prepare_space(
+    const std::vector<Vec3>& points, const std::vector<std::array<std::size_t, 3>>& triangles,
+    const std::vector<double>& importance, const Resizing_options& options,
+    Preparation_timings* timings) {
+  Impl m;
+  m.init(points, triangles, importance, options, {});
+  m.build_mesh();
+  m.transfer();
+  if (timings) *timings = m.timings;
+  return {std::move(m.mesh), std::move(m.sample_embedding), std::move(m.mesh_importance)};
+}
+
+std::array<bool, 3> Model_resizer::mirror_planes(
+    const std::vector<Vec3>& points, const std::vector<std::array<std::size_t, 3>>& triangles,
+    const Resizing_options& options) {
+  Impl m;
+  m.init(points, triangles, std::vector<double>(points.size(), 0.0), options, {});
+  return m.mesh_options.mirror_axes;
+}
+
+bool Model_resizer::may_mirror(const std::vector<Vec3>& points,
+                               const std::vector<std::array<std::size_t, 3>>& triangles,
+                               const Resizing_options& options) {
+  validate_options(options);
+  return options.mirror_mesh &&
+         may_be_global_about_a_mid_plane(points, triangles, bounding_box(points),
+                                         options.mirror_support);
 }
 
 Prepared_space Model_resizer::prepared() const {

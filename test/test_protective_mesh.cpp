@@ -145,6 +145,26 @@ TEST_F(Barbell_mesh, ImportanceReachesTheTetsAroundImportantParts) {
   EXPECT_LT(marked, mesh->points.size() / 2);  // most of the space stays unimportant
 }
 
+// A sample on a large face takes the barycentric mean of its corners'
+// importance, which rounding put at 1 + 2e-16 on 812 of the barbell's 102k
+// samples when every vertex had 1: the mesh importance then left [0,1], and
+// a resizer refused the space it had prepared itself (car_resize --cache,
+// and random scene 18 with the space built beside the detection).
+TEST(SampleImportance, StaysInTheUnitInterval) {
+  for (const char* name : {"barbell", "table_vase", "car"}) {
+    const CAR::Scene scene = CAR::make_scene(name);
+    const std::vector<double> important(scene.soup.points.size(), 1.0);
+    for (double spacing : {0.01, 0.02}) {
+      const CAR::Importance_samples s = CAR::sample_importance(scene.soup, important, spacing);
+      EXPECT_GT(s.points.size(), 10 * scene.soup.points.size()) << name;
+      for (double w : s.importance) {
+        ASSERT_LE(w, 1.0) << name << " at spacing " << spacing;
+        ASSERT_GE(w, 1.0 - 1e-15) << name << " at spacing " << spacing;
+      }
+    }
+  }
+}
+
 // A grading below 0 would shrink the elements away from the model (and the
 // sizing's search bound with them): refused, like the other bad options.
 TEST(ProtectiveMeshOptions, BadOptionsAreInputErrors) {

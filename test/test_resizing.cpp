@@ -4,6 +4,7 @@
 // The resizing against known answers: synthetic scenes whose important parts
 // are known, the literal paper energy, uniform targets, re-solves, and real
 // models from Debian's CGAL sample data.
+#include <CGAL/Content_aware_resizing_3/internal/space_beside_detection.h>
 #include <CGAL/Content_aware_resizing_3/model_importance.h>
 #include <CGAL/Content_aware_resizing_3/model_io.h>
 #include <CGAL/Content_aware_resizing_3/model_resizer.h>
@@ -14,6 +15,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
 
 #include "cgal_sample_data.h"
 
@@ -51,6 +54,20 @@ Measured measure(const std::vector<CAR::Vec3>& before, const std::vector<CAR::Ve
   m.extent_error = CAR::extent_error(after, CAR::bounding_box(before).scaled(scale));
   return m;
 }
+
+// The barbell with both spheres marked and a coarse protective mesh, for
+// the tests that build several resizers of it.
+struct Coarse_barbell {
+  CAR::Scene scene = CAR::make_barbell();
+  std::vector<std::array<std::size_t, 3>> triangles =
+      CAR::triangulate_polygons(scene.soup).triangles;
+  std::vector<double> importance;
+  CAR::Resizing_options options;
+  Coarse_barbell() : importance(scene.soup.points.size(), 0.0) {
+    for (std::size_t v : scene.important_vertices()) importance[v] = 1;
+    options.protective_mesh.target_tets = 3000;
+  }
+};
 
 // The barbell with both spheres marked, prepared once (mesh + factorisation).
 class Barbell : public ::testing::Test {
@@ -410,12 +427,8 @@ TEST(Resizing, AModelScaledByAPowerOfTwoResizesToTheScaledResultExactly) {
 // so the same result bit for bit; a space prepared for another model or
 // other mirrors is refused.
 TEST(Resizing, APreparedSpaceGivesTheFreshResizersResult) {
-  const CAR::Scene scene = CAR::make_barbell();
-  const auto triangles = CAR::triangulate_polygons(scene.soup).triangles;
-  std::vector<double> importance(scene.soup.points.size(), 0.0);
-  for (std::size_t v : scene.important_vertices()) importance[v] = 1;
-  CAR::Resizing_options options;
-  options.protective_mesh.target_tets = 3000;
+  Coarse_barbell barbell;
+  auto& [scene, triangles, importance, options] = barbell;
   options.symmetries = CAR::detect_symmetries(scene.soup.points, triangles);
   const CAR::Model_resizer fresh(scene.soup.points, triangles, importance, options);
   const CAR::Model_resizer adopted(scene.soup.points, triangles, importance, options, {},
@@ -441,11 +454,81 @@ TEST(Resizing, APreparedSpaceGivesTheFreshResizersResult) {
   EXPECT_THROW(CAR::Model_resizer(scene.soup.points, triangles, importance, plain, {},
                                   fresh.prepared()),
                CAR::Input_error);
+  // every vertex important: the samples' importance, a rounded mean of 1s,
+  // once left [0,1] and the resizer refused its own space
+  const std::vector<double> all(scene.soup.points.size(), 1.0);
+  const CAR::Model_resizer all_important(scene.soup.points, triangles, all, options);
+  EXPECT_NO_THROW(CAR::Model_resizer(scene.soup.points, triangles, all, options, {},
+                                     all_important.prepared()));
   CAR::Prepared_space broken = fresh.prepared();
   broken.samples.tet.back() = broken.mesh.tets.size();
   EXPECT_THROW(CAR::Model_resizer(scene.soup.points, triangles, importance, options, {},
                                   std::move(broken)),
                CAR::Input_error);
+}
+
+// The space a resizer builds before its system, built before the relations
+// are known (while they are detected: car_resize, Resizer), is taken when
+// they mirror no plane and gives the fresh resizer's result bit for bit. A
+// model that looks mirror-symmetric is not prepared for: its relations
+// would likely mirror the mesh, and the space would be built twice.
+TEST(Resizing, ASpaceBuiltBeforeTheRelationsGivesTheFreshResizersResult) {
+  Coarse_barbell barbell;
+  auto& [scene, triangles, importance, options] = barbell;
+
+  // the barbell mirrors its mesh about the mid-planes x and y
+  EXPECT_TRUE(CAR::Model_resizer::may_mirror(scene.soup.points, triangles, options));
+  CAR::Resizing_options with_relations = options;
+  with_relations.symmetries = CAR::detect_symmetries(scene.soup.points, triangles);
+  const std::array<bool, 3> planes =
+      CAR::Model_resizer::mirror_planes(scene.soup.points, triangles, with_relations);
+  EXPECT_EQ(planes, (std::array<bool, 3>{true, true, false}));
+  const CAR::Model_resizer mirrored(scene.soup.points, triangles, importance, with_relations);
+  for (int a = 0; a < 3; ++a)
+    EXPECT_EQ(planes[a], !mirrored.protective_mesh().mirror_vertex[a].empty()) << "axis " << a;
+  CAR::internal::Space_beside_detection not_built;
+  not_built.build(scene.soup.points, triangles, importance, options);
+  not_built.resizer(scene.soup.points, triangles, importance, options);
+  EXPECT_FALSE(not_built.taken());
+  CAR::Resizing_options unmirrored = options;
+  unmirrored.mirror_mesh = false;
+  EXPECT_FALSE(CAR::Model_resizer::may_mirror(scene.soup.points, triangles, unmirrored));
+
+  // turned about an oblique axis, it has reflections but none on a mid-plane
+  // (and at this angle it no longer looks mirror-symmetric: the guess is
+  // coarse on a coarse mesh, and most angles tried still looked so)
+  std::vector<CAR::Vec3> turned = scene.soup.points;
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(1.0, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  for (CAR::Vec3& p : turned) {
+    const Eigen::Vector3d q = R * Eigen::Vector3d(p[0], p[1], p[2]);
+    p = {q(0), q(1), q(2)};
+  }
+  EXPECT_FALSE(CAR::Model_resizer::may_mirror(turned, triangles, options));
+  CAR::internal::Space_beside_detection beside;
+  beside.build(turned, triangles, importance, options);
+  options.symmetries = CAR::detect_symmetries(turned, triangles);
+  EXPECT_FALSE(options.symmetries.empty());
+  const CAR::Model_resizer adopted = beside.resizer(turned, triangles, importance, options);
+  EXPECT_TRUE(beside.taken());
+  EXPECT_EQ(adopted.timings().tetmesh, 0);
+  EXPECT_GT(beside.timings().tetmesh, 0);
+  EXPECT_GT(beside.timings().transfer, 0);
+  const CAR::Model_resizer fresh(turned, triangles, importance, options);
+  EXPECT_EQ(adopted.protective_mesh().tets, fresh.protective_mesh().tets);
+  for (const CAR::Vec3& scale : {CAR::Vec3{1.5, 1, 1}, CAR::Vec3{1, 1.2, 0.8}}) {
+    const CAR::Resizing_result a = fresh.resize(scale), b = adopted.resize(scale);
+    EXPECT_EQ(a.points, b.points);
+    EXPECT_EQ(a.mesh.positions, b.mesh.positions);
+  }
+
+  // a build that fails leaves the failure to the resizer's own build
+  CAR::Resizing_options too_few_tets = options;
+  too_few_tets.protective_mesh.target_tets = 10;
+  CAR::internal::Space_beside_detection failed;
+  failed.build(turned, triangles, importance, too_few_tets);
+  EXPECT_THROW(failed.resizer(turned, triangles, importance, too_few_tets), CAR::Input_error);
+  EXPECT_FALSE(failed.taken());
 }
 
 TEST(Resizing, AutomaticImportanceAloneProtectsTheBarbellSpheres) {

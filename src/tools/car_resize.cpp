@@ -4,6 +4,7 @@
 // car_resize: content-aware resizing of a model file. Exit 0 on success, 2 for
 // bad usage or input, 1 when no valid result could be made.
 #include <CGAL/Content_aware_resizing_3/internal/concurrently.h>
+#include <CGAL/Content_aware_resizing_3/internal/space_beside_detection.h>
 #include <CGAL/Content_aware_resizing_3/model_importance.h>
 #include <CGAL/Content_aware_resizing_3/model_io.h>
 #include <CGAL/Content_aware_resizing_3/model_resizer.h>
@@ -484,10 +485,16 @@ int run(const CAR::cli::Options& o) {
   // other, run side by side: each has sequential parts that leave a core
   // idle (bunny00 Loop 1, 302k faces, single runs: 3.5 -> 2.7 s). The
   // analysis reports its progress; a detection still running when it is
-  // done then says so, and reports its own.
+  // done then says so, and reports its own. A detection that outlasts the
+  // analysis has the space built beside it (bunny00 Loop 1: 6.69 -> 6.07 s,
+  // medians of 5 alternating runs).
+  CAR::Resizing_options options = o.resizing;
+  options.log = log;
+  CAR::internal::Space_beside_detection beside;
   CAR::Model_importance importance;
   std::vector<CAR::Symmetry_relation> symmetries;
   double symmetry_seconds = 0, analysis_seconds = 0;
+  const auto start_init = Clock::now();
   if (cached) {
     importance = cached->importance;
     symmetries = cached->symmetries;
@@ -508,7 +515,10 @@ int run(const CAR::cli::Options& o) {
           importance = CAR::compute_model_importance(soup.points, faces.triangles, analysis_scale,
                                                      user, importance_options);
           analysed = true;
-          if (analysing && o.detect_symmetry && !detected) log("detecting symmetry");
+          if (!o.detect_symmetry || detected) return;
+          if (analysing) log("detecting symmetry");
+          if (!o.analyze)
+            beside.build(soup.points, faces.triangles, importance.importance, options);
         },
         [&] {
           const auto start_symmetry = Clock::now();
@@ -595,8 +605,6 @@ int run(const CAR::cli::Options& o) {
     return EXIT_SUCCESS;
   }
 
-  CAR::Resizing_options options = o.resizing;
-  options.log = log;
   options.symmetries = symmetries;
   bool prepared_from_cache = false;
   CAR::Model_resizer resizer = [&] {
@@ -611,9 +619,10 @@ int run(const CAR::cli::Options& o) {
         log(std::string("the cache does not fit (") + e.what() + "): preparing again");
       }
     }
-    return CAR::Model_resizer(soup.points, faces.triangles, importance.importance, options,
-                              step_targets(o, 0, target_regions));
+    return beside.resizer(soup.points, faces.triangles, importance.importance, options,
+                          step_targets(o, 0, target_regions));
   }();
+  const double init_seconds = seconds_since(start_init);
   if (!cache_file.empty() && !prepared_from_cache) {
     t0 = Clock::now();
     CAR::Model_importance kept = importance;
@@ -637,7 +646,12 @@ int run(const CAR::cli::Options& o) {
     for (int a = 0; a < 3; ++a)
       if (!pm.mirror_vertex[a].empty()) mirrored.push(Json(std::string(1, "xyz"[a])));
   }
-  const CAR::Preparation_timings preparation = resizer.timings();
+  CAR::Preparation_timings preparation = resizer.timings();
+  if (beside.taken()) {
+    preparation.tetmesh = beside.timings().tetmesh;
+    preparation.embed = beside.timings().embed;
+    preparation.transfer = beside.timings().transfer;
+  }
   const std::size_t rest_tets = resizer.protective_mesh().tets.size();
   // for the report's picture: later steps deform this mesh further
   const CAR::Protective_mesh rest_mesh =
@@ -709,6 +723,7 @@ int run(const CAR::cli::Options& o) {
       .set("embed", preparation.embed)
       .set("transfer", preparation.transfer)
       .set("factor", preparation.factor)
+      .set("init", init_seconds)
       .set("solve", solve_seconds)
       .set("interpolate", interpolate_seconds)
       .set("write", write_seconds);

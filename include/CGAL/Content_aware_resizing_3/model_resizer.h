@@ -240,6 +240,38 @@ class Model_resizer {
                 const std::vector<double>& importance, Resizing_options options,
                 std::vector<Region_target> region_targets, Prepared_space prepared);
   ~Model_resizer();
+
+  /// the space the first constructor builds before its system (the
+  /// protective mesh, the model embedded in it, the importance transferred
+  /// to it), for the constructor that takes it: so it can be built while
+  /// the relations are still being detected, and taken if they mirror the
+  /// protective mesh about the same planes (`mirror_planes()`), which only a
+  /// global reflection on a mid-plane of the box does. Throws as the first
+  /// constructor does; `timings`, if given, receives the stages' times.
+  static Prepared_space prepare_space(const std::vector<Vec3>& points,
+                                      const std::vector<std::array<std::size_t, 3>>& triangles,
+                                      const std::vector<double>& importance,
+                                      const Resizing_options& options,
+                                      Preparation_timings* timings = nullptr);
+  /// the axes about whose mid-planes a resizer with these options mirrors
+  /// its protective mesh: those of the reflections among
+  /// `options.symmetries` on a mid-plane of the model's box that hold for
+  /// the whole model (`Resizing_options::mirror_mesh`). Throws `Input_error`
+  /// for a model without points or extent, or invalid options.
+  static std::array<bool, 3> mirror_planes(const std::vector<Vec3>& points,
+                                           const std::vector<std::array<std::size_t, 3>>& triangles,
+                                           const Resizing_options& options);
+
+  /// whether some relations could make a resizer with these options mirror
+  /// its protective mesh: a guess from the model's vertices alone (whether
+  /// `options.mirror_support` of them have a vertex near their mirror image
+  /// about a mid-plane of the box), for building the space before the
+  /// relations are known. Throws `Input_error` for invalid options or a
+  /// model without triangles.
+  static bool may_mirror(const std::vector<Vec3>& points,
+                         const std::vector<std::array<std::size_t, 3>>& triangles,
+                         const Resizing_options& options);
+
   /// takes over the state of the moved-from resizer, which may then only be
   /// destroyed or assigned to
   Model_resizer(Model_resizer&&) noexcept;

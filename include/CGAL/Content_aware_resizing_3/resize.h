@@ -10,11 +10,13 @@
 
 #include <CGAL/Content_aware_resizing_3/internal/concurrently.h>
 #include <CGAL/Content_aware_resizing_3/internal/named_parameters.h>
+#include <CGAL/Content_aware_resizing_3/internal/space_beside_detection.h>
 #include <CGAL/Content_aware_resizing_3/model_importance.h>
 #include <CGAL/Content_aware_resizing_3/model_resizer.h>
 #include <CGAL/Content_aware_resizing_3/symmetry_detection.h>
 #include <CGAL/property_map.h>
 
+#include <atomic>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -100,17 +102,28 @@ class Resizer {
       m_importance = compute_model_importance(arrays.points, arrays.triangles, analysis_scale,
                                               user, importance_options);
     };
+    internal::Space_beside_detection beside;
     if (detect) {
       // independent of each other, and each with sequential parts
-      internal::concurrently(analyse, [&] {
-        options.symmetries = detect_symmetries(arrays.points, arrays.triangles);
-      });
-      weight_by_importance(options.symmetries, m_importance.importance);
+      std::atomic<bool> detected{false};
+      std::vector<Symmetry_relation> found;
+      internal::concurrently(
+          [&] {
+            analyse();
+            if (!detected)
+              beside.build(arrays.points, arrays.triangles, m_importance.importance, options);
+          },
+          [&] {
+            found = detect_symmetries(arrays.points, arrays.triangles);
+            detected = true;
+          });
+      weight_by_importance(found, m_importance.importance);
+      options.symmetries = std::move(found);
     } else {
       analyse();
     }
-    m_resizer = std::make_unique<Model_resizer>(arrays.points, arrays.triangles,
-                                                m_importance.importance, options);
+    m_resizer = std::make_unique<Model_resizer>(
+        beside.resizer(arrays.points, arrays.triangles, m_importance.importance, options));
   }
 
   /// moves the vertices of `mesh` (the one given to the constructor, or a

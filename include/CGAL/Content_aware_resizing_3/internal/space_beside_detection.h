@@ -1,0 +1,81 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The protective mesh, the embedding and the transfer built while the
+// symmetry detection still runs.
+
+#ifndef CGAL_CONTENT_AWARE_RESIZING_3_INTERNAL_SPACE_BESIDE_DETECTION_H
+#define CGAL_CONTENT_AWARE_RESIZING_3_INTERNAL_SPACE_BESIDE_DETECTION_H
+
+#include <CGAL/Content_aware_resizing_3/model_resizer.h>
+
+#include <array>
+#include <exception>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Content_aware_resizing_3 {
+namespace internal {
+
+/// The space needs the importance, and the relations only for the planes
+/// they mirror the protective mesh about, which only a global reflection on
+/// a mid-plane of the box does: it is built for none while the detection
+/// runs, and a resizer takes it if the relations found mirror none either.
+class Space_beside_detection {
+ public:
+  /// builds the space for no mirror plane, unless the model looks
+  /// mirror-symmetric (`Model_resizer::may_mirror()`); a failure leaves it
+  /// unbuilt, for the resizer's own build to report
+  void build(const std::vector<Vec3>& points,
+             const std::vector<std::array<std::size_t, 3>>& triangles,
+             const std::vector<double>& importance, Resizing_options options) {
+    options.symmetries.clear();
+    try {
+      if (!Model_resizer::may_mirror(points, triangles, options))
+        m_space = Model_resizer::prepare_space(points, triangles, importance, options, &m_timings);
+    } catch (const std::exception&) {
+      m_space.reset();
+    }
+  }
+  /// the resizer for the model and importance given to `build()` and for
+  /// `options` (with the relations found): on the space if
+  /// it was built and `options` mirror no plane, else built anew (also if
+  /// the space does not fit, which `options.log` then says)
+  Model_resizer resizer(const std::vector<Vec3>& points,
+                        const std::vector<std::array<std::size_t, 3>>& triangles,
+                        const std::vector<double>& importance, const Resizing_options& options,
+                        std::vector<Region_target> targets = {}) {
+    std::optional<Prepared_space> space = std::exchange(m_space, std::nullopt);
+    if (space && Model_resizer::mirror_planes(points, triangles, options) ==
+                     std::array<bool, 3>{false, false, false}) {
+      try {
+        Model_resizer on_space(points, triangles, importance, options, targets, std::move(*space));
+        m_taken = true;
+        return on_space;
+      } catch (const Input_error& e) {
+        if (options.log)
+          options.log(std::string("the space built beside the detection does not fit (") +
+                      e.what() + "): building it again");
+      }
+    }
+    return Model_resizer(points, triangles, importance, options, std::move(targets));
+  }
+  /// whether `resizer()` took the space
+  bool taken() const { return m_taken; }
+  /// the stages of the build (`tetmesh`, `embed`, `transfer`)
+  const Preparation_timings& timings() const { return m_timings; }
+
+ private:
+  std::optional<Prepared_space> m_space;
+  Preparation_timings m_timings;
+  bool m_taken = false;
+};
+
+}  // namespace internal
+}  // namespace Content_aware_resizing_3
+}  // namespace CGAL
+
+#endif
