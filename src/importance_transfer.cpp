@@ -26,8 +26,8 @@ Importance_samples sample_importance(const Polygon_soup& soup,
     for_each_triangle_sample(a, b, c, geometry.face_areas[f], spacing, true,
                              [&](const Vec3& x, double, const std::array<double, 3>& w) {
                                s.points.push_back(x);
-                               // a mean of values in [0,1], but rounded: 1 + 1e-16
-                               // was an importance the prepared-space check refused
+                               // a mean of values in [0,1], but rounded: one ulp above
+                               // 1 was an importance the prepared-space check refused
                                s.importance.push_back(std::clamp(
                                    w[0] * vertex_importance[t[0]] + w[1] * vertex_importance[t[1]] +
                                        w[2] * vertex_importance[t[2]],

@@ -231,27 +231,33 @@ bool is_global(const Symmetry_relation& r, const std::vector<Vec3>& points,
 // edge length (about how far a surface point lies from its nearest vertex)
 // of their mirror image. A cheap guess, not a bound: a detected plane up to
 // `axis_tolerance` off the mid-plane snaps to it, and long triangles leave
-// surface points farther from their vertices.
+// surface points farther from their vertices. The points are taken
+// relative to the box, in units of its diagonal, so that squared distances
+// neither overflow nor underflow.
 bool may_be_global_about_a_mid_plane(const std::vector<Vec3>& points,
                                      const std::vector<std::array<std::size_t, 3>>& triangles,
                                      const Axis_box& box, double fraction) {
   const auto used = internal::used_vertices<Input_error>(points, triangles, "the model");
-  std::vector<Vec3> used_points;
-  for (std::size_t v : used) used_points.push_back(points[v]);
-  if (used_points.empty()) return false;
+  const double diagonal = box.diagonal();
+  if (used.empty() || !(diagonal > 0)) return false;
+  std::vector<Vec3> unit;  // the used points, the box's centre at the origin
+  for (std::size_t v : used)
+    unit.push_back({(points[v][0] - box.center(0)) / diagonal,
+                    (points[v][1] - box.center(1)) / diagonal,
+                    (points[v][2] - box.center(2)) / diagonal});
   double edges = 0;
   for (const auto& t : triangles)
     for (int k = 0; k < 3; ++k)
       edges += (internal::vec(points[t[k]]) - internal::vec(points[t[(k + 1) % 3]])).norm();
-  const double reach = 0.005 * box.diagonal() + edges / (3.0 * double(triangles.size()));
-  const internal::Nearest_point_tree tree(used_points);
+  const double reach = 0.005 + edges / (3.0 * double(triangles.size()) * diagonal);
+  const internal::Nearest_point_tree tree(unit);
   constexpr std::size_t samples = 2000;
-  const std::size_t stride = std::max<std::size_t>(1, used_points.size() / samples);
+  const std::size_t stride = std::max<std::size_t>(1, unit.size() / samples);
   for (int a = 0; a < 3; ++a) {
     std::size_t tested = 0, mirrored = 0;
-    for (std::size_t i = 0; i < used_points.size(); i += stride, ++tested) {
-      Vec3 image = used_points[i];
-      image[a] = 2 * box.center(a) - image[a];
+    for (std::size_t i = 0; i < unit.size(); i += stride, ++tested) {
+      Vec3 image = unit[i];
+      image[a] = -image[a];
       mirrored += tree.squared_distance(image, 2 * reach * reach) <= reach * reach;
     }
     if (double(mirrored) >= fraction * double(tested)) return true;
@@ -733,6 +739,7 @@ bool Model_resizer::may_mirror(const std::vector<Vec3>& points,
                                const std::vector<std::array<std::size_t, 3>>& triangles,
                                const Resizing_options& options) {
   validate_options(options);
+  if (points.empty()) throw Input_error("the model has no points");
   return options.mirror_mesh &&
          may_be_global_about_a_mid_plane(points, triangles, bounding_box(points),
                                          options.mirror_support);

@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace CAR = CGAL::Content_aware_resizing_3;
 
@@ -394,6 +395,40 @@ TEST(Resizing, SurfaceMeshEntryPointsMoveTheVerticesInPlace) {
   EXPECT_TRUE(plain.model_resizer().protective_mesh().mirror_vertex[0].empty());
 }
 
+// Resizer detects the relations beside the analysis and may build the space
+// beside the detection (the turned barbell does not look mirror-symmetric):
+// the result is the one of a resizer given the relations it detects.
+TEST(Resizing, AResizerThatDetectsGivesTheResultOfOneGivenTheRelations) {
+  using Mesh = CGAL::Surface_mesh<CGAL::Exact_predicates_inexact_constructions_kernel::Point_3>;
+  const CAR::Scene scene = CAR::make_barbell();
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(1.0, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  Mesh mesh;
+  std::vector<Mesh::Vertex_index> v;
+  std::vector<CAR::Vec3> points;
+  for (const auto& p : scene.soup.points) {
+    const Eigen::Vector3d q = R * Eigen::Vector3d(p[0], p[1], p[2]);
+    points.push_back({q(0), q(1), q(2)});
+    v.push_back(mesh.add_vertex({q(0), q(1), q(2)}));
+  }
+  for (const auto& f : scene.soup.polygons) mesh.add_face(v[f[0]], v[f[1]], v[f[2]]);
+  CAR::Resizing_options options;
+  options.protective_mesh.target_tets = 3000;
+  const CAR::Resizer<Mesh> detecting(mesh, CAR::parameters::resizing_options(options));
+  const auto triangles = CAR::triangulate_polygons(scene.soup).triangles;
+  std::vector<CAR::Symmetry_relation> relations = CAR::detect_symmetries(points, triangles);
+  CAR::weight_by_importance(relations, detecting.importance().importance);
+  EXPECT_FALSE(relations.empty());
+  const CAR::Resizer<Mesh> given(
+      mesh, CAR::parameters::symmetries(relations, CAR::parameters::resizing_options(options)));
+  EXPECT_EQ(detecting.model_resizer().protective_mesh().tets,
+            given.model_resizer().protective_mesh().tets);
+  Mesh a = mesh, b = mesh;
+  detecting.resize(a, {1.5, 1, 1.2});
+  given.resize(b, {1.5, 1, 1.2});
+  for (auto w : a.vertices()) ASSERT_EQ(a.point(w), b.point(w));
+}
+
 // Mesh_3 meshes a copy of the box scaled by a power of two, and the rest of
 // the pipeline is relative, so a model scaled by 2^k resizes to the result
 // scaled by 2^k, bit for bit: a model 1e-30 across crashed Mesh_3 before.
@@ -493,6 +528,15 @@ TEST(Resizing, ASpaceBuiltBeforeTheRelationsGivesTheFreshResizersResult) {
   CAR::Resizing_options unmirrored = options;
   unmirrored.mirror_mesh = false;
   EXPECT_FALSE(CAR::Model_resizer::may_mirror(scene.soup.points, triangles, unmirrored));
+  // a space built unmirrored, for relations that mirror: dropped, built again
+  CAR::internal::Space_beside_detection unmirrored_space;
+  unmirrored_space.build(scene.soup.points, triangles, importance, unmirrored);
+  const CAR::Model_resizer remade =
+      unmirrored_space.resizer(scene.soup.points, triangles, importance, with_relations);
+  EXPECT_FALSE(unmirrored_space.taken());
+  EXPECT_GT(unmirrored_space.timings().tetmesh, 0);
+  EXPECT_EQ(remade.protective_mesh().tets, mirrored.protective_mesh().tets);
+  EXPECT_EQ(remade.resize({1.5, 1, 1}).points, mirrored.resize({1.5, 1, 1}).points);
 
   // turned about an oblique axis, it has reflections but none on a mid-plane
   // (and at this angle it no longer looks mirror-symmetric: the guess is
@@ -522,6 +566,20 @@ TEST(Resizing, ASpaceBuiltBeforeTheRelationsGivesTheFreshResizersResult) {
     EXPECT_EQ(a.mesh.positions, b.mesh.positions);
   }
 
+  // a space built for another margin does not fit: built again, and said so
+  CAR::internal::Space_beside_detection misfit;
+  misfit.build(turned, triangles, importance, options);
+  CAR::Resizing_options wider = options;
+  wider.protective_mesh.margin *= 2;
+  std::vector<std::string> lines;
+  wider.log = [&](const std::string& line) { lines.push_back(line); };
+  const CAR::Model_resizer rebuilt = misfit.resizer(turned, triangles, importance, wider);
+  EXPECT_FALSE(misfit.taken());
+  EXPECT_GT(rebuilt.timings().tetmesh, 0);
+  EXPECT_TRUE(std::any_of(lines.begin(), lines.end(), [](const std::string& line) {
+    return line.find("did not fit") != std::string::npos;
+  }));
+
   // a build that fails leaves the failure to the resizer's own build
   CAR::Resizing_options too_few_tets = options;
   too_few_tets.protective_mesh.target_tets = 10;
@@ -529,6 +587,41 @@ TEST(Resizing, ASpaceBuiltBeforeTheRelationsGivesTheFreshResizersResult) {
   failed.build(turned, triangles, importance, too_few_tets);
   EXPECT_THROW(failed.resizer(turned, triangles, importance, too_few_tets), CAR::Input_error);
   EXPECT_FALSE(failed.taken());
+}
+
+// A closed model important nearly everywhere can be too stiff at the full
+// contrast to follow the box (bunny00 Loop 1 follows it 0.04 times in x;
+// bench/RESULTS.md): CGAL's bunny00 at 50k tets is retried at a lower
+// contrast, which meets the extent; without retries the result says the
+// extent was missed.
+TEST(Resizing, AnExtentOutOfReachIsRetriedAtALowerContrast) {
+  const CAR::Polygon_soup soup = car3_test::cgal_sample_model("bunny00.off");
+  const auto triangles = CAR::triangulate_polygons(soup).triangles;
+  const CAR::Vec3 scale{1.5, 1, 1.8};
+  const auto importance = CAR::compute_model_importance(soup.points, triangles, scale, {});
+  std::vector<std::string> lines;
+  CAR::Resizing_options options;
+  options.protective_mesh.target_tets = 50000;
+  options.log = [&](const std::string& line) { lines.push_back(line); };
+  CAR::Model_resizer resizer(soup.points, triangles, importance.importance, options);
+  const CAR::Resizing_result retried = resizer.resize(scale);
+  EXPECT_EQ(retried.retries_used, 1);
+  EXPECT_LT(retried.contrast, options.contrast);
+  EXPECT_TRUE(retried.extent_met);
+  EXPECT_TRUE(std::any_of(lines.begin(), lines.end(), [](const std::string& line) {
+    return line.find("retry 1: the model's extent not met") != std::string::npos;
+  }));
+  const CAR::Axis_box box = CAR::bounding_box(soup.points).scaled(scale);
+  for (int a = 0; a < 3; ++a)
+    EXPECT_LE(CAR::extent_error(retried.points, box)[a], options.extent_tolerance) << "axis " << a;
+
+  CAR::Resizing_options no_retries = resizer.options();
+  no_retries.retries = 0;
+  EXPECT_EQ(resizer.set_options(no_retries), CAR::Update_cost::re_solve);
+  const CAR::Resizing_result missed = resizer.resize(scale);
+  EXPECT_EQ(missed.retries_used, 0);
+  EXPECT_FALSE(missed.extent_met);
+  EXPECT_GT(CAR::extent_error(missed.points, box)[0], 10 * options.extent_tolerance);
 }
 
 TEST(Resizing, AutomaticImportanceAloneProtectsTheBarbellSpheres) {

@@ -486,8 +486,8 @@ int run(const CAR::cli::Options& o) {
   // idle (bunny00 Loop 1, 302k faces, single runs: 3.5 -> 2.7 s). The
   // analysis reports its progress; a detection still running when it is
   // done then says so, and reports its own. A detection that outlasts the
-  // analysis has the space built beside it (bunny00 Loop 1: 6.69 -> 6.07 s,
-  // medians of 5 alternating runs).
+  // analysis has the space built beside it (bunny00 Loop 1: 6.69 -> 6.07 s
+  // in one hour, no change in a slower one; bench/RESULTS.md).
   CAR::Resizing_options options = o.resizing;
   options.log = log;
   CAR::internal::Space_beside_detection beside;
@@ -521,11 +521,11 @@ int run(const CAR::cli::Options& o) {
             beside.build(soup.points, faces.triangles, importance.importance, options);
         },
         [&] {
+          const CAR::internal::Done_flag done{detected};  // a detection that throws is done too
           const auto start_symmetry = Clock::now();
           relations = model_relations(o, soup, faces.triangles, component, components,
                                       detection_progress);
           symmetry_seconds = seconds_since(start_symmetry);
-          detected = true;
         });
     analysis_seconds = seconds_since(start_analysis);
     CAR::weight_by_importance(relations.detected, importance.importance);
@@ -724,6 +724,7 @@ int run(const CAR::cli::Options& o) {
       .set("transfer", preparation.transfer)
       .set("factor", preparation.factor)
       .set("init", init_seconds)
+      .set("space_beside_detection", beside.taken())
       .set("solve", solve_seconds)
       .set("interpolate", interpolate_seconds)
       .set("write", write_seconds);

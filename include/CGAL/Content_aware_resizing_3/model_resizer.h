@@ -184,7 +184,8 @@ struct Preparation_timings {
 /// What a resizer builds from the model, its importance and the options
 /// alone, whatever the target: the protective mesh, the model located in it
 /// and the importance transferred to it. `Model_resizer::prepared()` gives
-/// it; the constructor that takes it back skips Mesh_3, the embedding and
+/// it, and `Model_resizer::prepare_space()` builds it without the system;
+/// the constructor that takes it back skips Mesh_3, the embedding and
 /// the transfer (`car_resize --cache DIR` keeps it on disk).
 struct Prepared_space {
   Protective_mesh mesh;  ///< as `Model_resizer::protective_mesh()`
@@ -243,11 +244,14 @@ class Model_resizer {
 
   /// the space the first constructor builds before its system (the
   /// protective mesh, the model embedded in it, the importance transferred
-  /// to it), for the constructor that takes it: so it can be built while
-  /// the relations are still being detected, and taken if they mirror the
-  /// protective mesh about the same planes (`mirror_planes()`), which only a
-  /// global reflection on a mid-plane of the box does. Throws as the first
-  /// constructor does; `timings`, if given, receives the stages' times.
+  /// to it), for the constructor that takes it with the same points,
+  /// triangles, importance and options but for the relations (which that
+  /// constructor cannot all check): so it can be built while the relations
+  /// are still being detected, and taken if they mirror the protective mesh
+  /// about the same planes (`mirror_planes()`), which only a global
+  /// reflection on a mid-plane of the box does. Throws what the first
+  /// constructor throws for the model, importance and options, and for the
+  /// protective mesh; `timings`, if given, receives the stages' times.
   static Prepared_space prepare_space(const std::vector<Vec3>& points,
                                       const std::vector<std::array<std::size_t, 3>>& triangles,
                                       const std::vector<double>& importance,
@@ -264,10 +268,12 @@ class Model_resizer {
 
   /// whether some relations could make a resizer with these options mirror
   /// its protective mesh: a guess from the model's vertices alone (whether
-  /// `options.mirror_support` of them have a vertex near their mirror image
-  /// about a mid-plane of the box), for building the space before the
-  /// relations are known. Throws `Input_error` for invalid options or a
-  /// model without triangles.
+  /// `options.mirror_support` of an even sample of about 2000 of them have a
+  /// vertex near their mirror image about a mid-plane of the box), for
+  /// building the space before the relations are known; false for a model
+  /// without triangles. Throws `Input_error` for invalid options, a model
+  /// without points, a triangle's missing vertex or a vertex that is not
+  /// finite.
   static bool may_mirror(const std::vector<Vec3>& points,
                          const std::vector<std::array<std::size_t, 3>>& triangles,
                          const Resizing_options& options);

@@ -114,8 +114,8 @@ class Resizer {
               beside.build(arrays.points, arrays.triangles, m_importance.importance, options);
           },
           [&] {
+            const internal::Done_flag done{detected};  // a detection that throws is done too
             found = detect_symmetries(arrays.points, arrays.triangles);
-            detected = true;
           });
       weight_by_importance(found, m_importance.importance);
       options.symmetries = std::move(found);

@@ -8,6 +8,7 @@
 
 #include <tbb/task_group.h>
 
+#include <atomic>
 #include <exception>
 
 namespace CGAL {
@@ -39,6 +40,13 @@ void concurrently(First&& first, Second&& second) {
   if (first_error) std::rethrow_exception(first_error);
   if (second_error) std::rethrow_exception(second_error);
 }
+
+/// sets `flag` when it goes out of scope, however the scope is left: a
+/// stage's "done" for the other stage to read
+struct Done_flag {
+  std::atomic<bool>& flag;
+  ~Done_flag() { flag = true; }
+};
 
 }  // namespace internal
 }  // namespace Content_aware_resizing_3

@@ -36,32 +36,35 @@ class Space_beside_detection {
     try {
       if (!Model_resizer::may_mirror(points, triangles, options))
         m_space = Model_resizer::prepare_space(points, triangles, importance, options, &m_timings);
-    } catch (const std::exception&) {
-      m_space.reset();
+    } catch (const std::exception&) {  // left to the resizer's own build
     }
   }
   /// the resizer for the model and importance given to `build()` and for
-  /// `options` (with the relations found): on the space if
-  /// it was built and `options` mirror no plane, else built anew (also if
-  /// the space does not fit, which `options.log` then says)
+  /// `options` (with the relations found): on the space if it was built and
+  /// `options` mirror no plane, else built anew (also if the space does not
+  /// fit, which `options.log` then says)
   Model_resizer resizer(const std::vector<Vec3>& points,
                         const std::vector<std::array<std::size_t, 3>>& triangles,
                         const std::vector<double>& importance, const Resizing_options& options,
                         std::vector<Region_target> targets = {}) {
     std::optional<Prepared_space> space = std::exchange(m_space, std::nullopt);
+    std::string misfit;
     if (space && Model_resizer::mirror_planes(points, triangles, options) ==
                      std::array<bool, 3>{false, false, false}) {
       try {
         Model_resizer on_space(points, triangles, importance, options, targets, std::move(*space));
         m_taken = true;
         return on_space;
-      } catch (const Input_error& e) {
-        if (options.log)
-          options.log(std::string("the space built beside the detection does not fit (") +
-                      e.what() + "): building it again");
+      } catch (const Input_error& e) {  // the space's, or the input's: a fresh build tells
+        misfit = e.what();
       }
     }
-    return Model_resizer(points, triangles, importance, options, std::move(targets));
+    space.reset();  // not held while the resizer builds its own
+    Model_resizer fresh(points, triangles, importance, options, std::move(targets));
+    if (!misfit.empty() && options.log)
+      options.log("the space built beside the detection did not fit (" + misfit +
+                  "): it was built again");
+    return fresh;
   }
   /// whether `resizer()` took the space
   bool taken() const { return m_taken; }
