@@ -245,11 +245,12 @@ bool may_be_global_about_a_mid_plane(const std::vector<Vec3>& points,
     unit.push_back({(points[v][0] - box.center(0)) / diagonal,
                     (points[v][1] - box.center(1)) / diagonal,
                     (points[v][2] - box.center(2)) / diagonal});
-  double edges = 0;
+  double edges = 0;  // in diagonals
   for (const auto& t : triangles)
     for (int k = 0; k < 3; ++k)
-      edges += (internal::vec(points[t[k]]) - internal::vec(points[t[(k + 1) % 3]])).norm();
-  const double reach = 0.005 + edges / (3.0 * double(triangles.size()) * diagonal);
+      edges +=
+          ((internal::vec(points[t[k]]) - internal::vec(points[t[(k + 1) % 3]])) / diagonal).norm();
+  const double reach = 0.005 + edges / (3.0 * double(triangles.size()));
   const internal::Nearest_point_tree tree(unit);
   constexpr std::size_t samples = 2000;
   const std::size_t stride = std::max<std::size_t>(1, unit.size() / samples);
