@@ -10,9 +10,11 @@
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Simple_cartesian.h>
 #include <gtest/gtest.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -356,4 +358,43 @@ TEST(Concurrently, RunsBothAndThrowsAsInSequence) {
   }
   EXPECT_THROW(CAR::internal::concurrently([] {}, [] { throw std::runtime_error("second"); }),
                std::runtime_error);
+}
+
+// The middle stage runs after the first, on its thread, if the second has
+// not ended by then, whether it returned or threw.
+TEST(Concurrently, TheMiddleStageRunsOnlyWhileTheSecondDoes) {
+  std::atomic<bool> first_done{false};
+  bool middle = false;
+  std::thread::id middle_thread;
+  CAR::internal::concurrently([&] { first_done = true; },
+                              [&] {
+                                middle = true;
+                                middle_thread = std::this_thread::get_id();
+                              },
+                              [&] {  // cannot end before the first has
+                                while (!first_done) std::this_thread::yield();
+                              });
+  EXPECT_TRUE(middle);
+  EXPECT_EQ(middle_thread, std::this_thread::get_id());
+  // the second must run beside the first, on a worker
+  if (tbb::this_task_arena::max_concurrency() < 2) GTEST_SKIP() << "one thread";
+  for (const bool throws : {false, true}) {
+    std::atomic<bool> second_done{false};
+    middle = false;
+    const auto ended_first = [&] {
+      while (!second_done) std::this_thread::yield();
+      // the second has ended a few instructions after it set its flag
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    };
+    const auto second = [&] {
+      second_done = true;
+      if (throws) throw std::runtime_error("second");
+    };
+    if (throws)
+      EXPECT_THROW(CAR::internal::concurrently(ended_first, [&] { middle = true; }, second),
+                   std::runtime_error);
+    else
+      CAR::internal::concurrently(ended_first, [&] { middle = true; }, second);
+    EXPECT_FALSE(middle) << (throws ? "after a throw" : "after a return");
+  }
 }

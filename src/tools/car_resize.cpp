@@ -504,7 +504,7 @@ int run(const CAR::cli::Options& o) {
       log(analysing && o.detect_symmetry ? "analysing importance and detecting symmetry"
           : analysing                    ? "analysing importance"
                                          : "detecting symmetry");
-    std::atomic<bool> analysed{false}, detected{false};
+    std::atomic<bool> analysed{false};
     const CAR::Progress detection_progress = [&](const std::string& stage, double fraction) {
       if (analysed) progress(stage, fraction);
     };
@@ -515,13 +515,14 @@ int run(const CAR::cli::Options& o) {
           importance = CAR::compute_model_importance(soup.points, faces.triangles, analysis_scale,
                                                      user, importance_options);
           analysed = true;
-          if (!o.detect_symmetry || detected) return;
+        },
+        [&] {  // while the detection still runs
+          if (!o.detect_symmetry) return;
           if (analysing) log("detecting symmetry");
           if (!o.analyze)
             beside.build(soup.points, faces.triangles, importance.importance, options);
         },
         [&] {
-          const CAR::internal::Done_flag done{detected};  // a detection that throws is done too
           const auto start_symmetry = Clock::now();
           relations = model_relations(o, soup, faces.triangles, component, components,
                                       detection_progress);

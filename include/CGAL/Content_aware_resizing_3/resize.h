@@ -16,7 +16,6 @@
 #include <CGAL/Content_aware_resizing_3/symmetry_detection.h>
 #include <CGAL/property_map.h>
 
-#include <atomic>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -105,18 +104,11 @@ class Resizer {
     internal::Space_beside_detection beside;
     if (detect) {
       // independent of each other, and each with sequential parts
-      std::atomic<bool> detected{false};
       std::vector<Symmetry_relation> found;
       internal::concurrently(
-          [&] {
-            analyse();
-            if (!detected)
-              beside.build(arrays.points, arrays.triangles, m_importance.importance, options);
-          },
-          [&] {
-            const internal::Done_flag done{detected};  // a detection that throws is done too
-            found = detect_symmetries(arrays.points, arrays.triangles);
-          });
+          analyse,
+          [&] { beside.build(arrays.points, arrays.triangles, m_importance.importance, options); },
+          [&] { found = detect_symmetries(arrays.points, arrays.triangles); });
       weight_by_importance(found, m_importance.importance);
       options.symmetries = std::move(found);
     } else {

@@ -41,12 +41,26 @@ void concurrently(First&& first, Second&& second) {
   if (second_error) std::rethrow_exception(second_error);
 }
 
-/// sets `flag` when it goes out of scope, however the scope is left: a
-/// stage's "done" for the other stage to read
-struct Done_flag {
-  std::atomic<bool>& flag;
-  ~Done_flag() { flag = true; }
-};
+/// `concurrently(first, second)`, and then, on the calling thread,
+/// `while_second_runs` if `second` has not ended (returned or thrown) by the
+/// time `first` has: work that waits for `first` and may overlap `second`
+template <class First, class While_second_runs, class Second>
+void concurrently(First&& first, While_second_runs&& while_second_runs, Second&& second) {
+  std::atomic<bool> second_ended{false};
+  struct End {
+    std::atomic<bool>& ended;
+    ~End() { ended = true; }
+  };
+  concurrently(
+      [&] {
+        first();
+        if (!second_ended) while_second_runs();
+      },
+      [&] {
+        const End end{second_ended};
+        second();
+      });
+}
 
 }  // namespace internal
 }  // namespace Content_aware_resizing_3
