@@ -77,6 +77,8 @@ target_include_directories(content_aware_resizing_3 PUBLIC
   $<BUILD_INTERFACE:${CAR3_GENERATED_INCLUDE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(content_aware_resizing_3 PUBLIC CGAL::CGAL Eigen3::Eigen TBB::tbb Threads::Threads)
+# dlsym: OpenBLAS's thread controls, looked up when the program runs
+target_link_libraries(content_aware_resizing_3 PRIVATE ${CMAKE_DL_LIBS})
 target_compile_definitions(content_aware_resizing_3 PUBLIC CGAL_EIGEN3_ENABLED)
 if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
   target_include_directories(content_aware_resizing_3 PRIVATE ${CHOLMOD_INCLUDE_DIR})

@@ -54,6 +54,7 @@ Timed_solve time_solves(const CAR::Resizing_solver& solver, const CAR::Vec3& sca
 }  // namespace
 
 int main(int argc, char** argv) {
+  CAR::use_one_blas_thread();  // as car_resize: the three axes factorised at once
   const std::size_t tets = argc > 1 ? std::stoul(argv[1]) : 50000;
   const int runs = argc > 2 ? std::stoi(argv[2]) : 5;
   const CAR::Scene scene = CAR::make_barbell();

@@ -212,6 +212,7 @@ Case_result resize_case(const Random_case& c, const fs::path& dir) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  CAR::use_one_blas_thread();  // as car_resize: the three axes factorised at once
   if (argc < 3) {
     std::fprintf(stderr, "usage: bench_random_folds N FIRST_SEED [WORK_DIR]\n");
     return EXIT_FAILURE;

@@ -46,6 +46,7 @@ std::string describe(const CAR::Symmetry_relation& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  CAR::use_one_blas_thread();  // as car_resize: the three axes factorised at once
   if (argc < 5) {
     std::fprintf(stderr,
                  "usage: bench_symmetric_resizing MODEL|barbell|car|table SX SY SZ [TETS]\n");

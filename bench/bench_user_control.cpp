@@ -193,6 +193,7 @@ void turned_wheel(std::size_t tets) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  CAR::use_one_blas_thread();  // as car_resize: the three axes factorised at once
   const std::size_t tets = argc > 1 ? std::stoul(argv[1]) : 50000;
   const int runs = argc > 2 ? std::stoi(argv[2]) : 7;
   costs(tets, runs);

@@ -9,9 +9,10 @@ packages=(
   libcgal-dev libeigen3-dev libtbb-dev libboost-dev
   libgmp-dev libmpfr-dev libsuitesparse-dev
   # OpenBLAS for CHOLMOD instead of the reference BLAS: factor 2.9x and
-  # back-substitution 2.3x faster; the serial build, as the threaded one
-  # was slower next to TBB's threads (bench/RESULTS.md, "BLAS under CHOLMOD")
-  libopenblas0-serial
+  # back-substitution 2.3x faster; the threaded build, whose locks let the
+  # solvers factorise the three axes at once (at one thread of its own,
+  # which car_resize sets; bench/RESULTS.md, "BLAS under CHOLMOD")
+  libopenblas0-pthread
   libpng-dev
   libgtest-dev googletest
   # the `doc` target and its test (every public declaration documented)

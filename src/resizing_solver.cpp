@@ -143,6 +143,15 @@ Eigen::Vector3d embedded_position(const Embedded_point& e, const std::vector<Vec
 struct Resizing_solver::Impl {
   Protective_mesh mesh;
   Solver_options options;
+  // whether the three coordinate systems are factorised and solved at once
+  // (`Solver_options::concurrent_axes`, where the back end allows it)
+  bool axes_at_once = false;
+  /// f(c) for each coordinate c, at once on TBB's threads if `axes_at_once`
+  template <class Per_axis>
+  void for_each_axis(Per_axis&& f) const {
+    if (axes_at_once) tbb::parallel_for(0, 3, [&](int c) { f(c); });
+    else for (int c = 0; c < 3; ++c) f(c);
+  }
   std::vector<Tet_gradients> gradients;
   std::vector<double> content_weight;  // a_t = weight x volume (zero in paper mode)
   double constraint_scale = 1;  // turns relative symmetry weights into absolute ones
@@ -380,7 +389,8 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
   }
 
   prepare_symmetries(symmetry_input);
-  for (int c = 0; c < 3; ++c) {
+  std::array<Sparse, 3> matrices;
+  for_each_axis([&](int c) {
     Axis_system& s = axis[c];
     s.unknowns = n;
     for (const Symmetry_data& d : symmetries)
@@ -410,15 +420,15 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
     for (Eigen::Index col = 0; col < shared.outerSize(); ++col)
       for (Sparse::InnerIterator it(shared, col); it; ++it) split(it.row(), col, it.value());
     for (const auto& e : entries) split(e.row(), e.col(), e.value());
-    Sparse A(int(s.free_unknowns.size()), int(s.free_unknowns.size()));
-    A.setFromTriplets(free_free.begin(), free_free.end());
+    matrices[c].resize(int(s.free_unknowns.size()), int(s.free_unknowns.size()));
+    matrices[c].setFromTriplets(free_free.begin(), free_free.end());
     s.free_fixed.resize(int(s.free_unknowns.size()), int(s.fixed_vertices.size()));
     s.free_fixed.setFromTriplets(free_fixed.begin(), free_fixed.end());
     s.solver = internal::make_sparse_spd_solver(options);
-    const auto tf = std::chrono::steady_clock::now();
-    s.solver->compute(A);
-    factor_seconds += seconds_since(tf);
-  }
+  });
+  const auto tf = std::chrono::steady_clock::now();
+  for_each_axis([&](int c) { axis[c].solver->compute(matrices[c]); });
+  factor_seconds += seconds_since(tf);
   precompute_box_scale_response();
   if (options.energy == Energy::similarity) precompute_first_step();
 }
@@ -430,15 +440,17 @@ void Resizing_solver::Impl::precompute_box_scale_response() {
   if (options.energy == Energy::similarity)
     for (std::size_t r = 0; r < symmetries.size(); ++r)
       if (!symmetries[r].rest_linear.isDiagonal(1e-12)) asymmetry[r] = fitted_rest_asymmetry[r];
-  for (int c = 0; c < 3; ++c) {
+  std::array<std::size_t, 3> iterations{};
+  for_each_axis([&](int c) {
     const Axis_system& s = axis[c];
     const Eigen::VectorXd centre =
         Eigen::VectorXd::Constant(Eigen::Index(s.fixed_vertices.size()), mesh.box.center(c));
     Eigen::VectorXd rhs = Eigen::VectorXd::Zero(Eigen::Index(s.unknowns));
     add_symmetry_rhs(c, asymmetry, rhs);
     by_box_scale[c] = s.solver->solve(s.free_part(rhs) - s.free_fixed * (face_values(c, mesh.box) - centre));
-    precompute_iterations += s.solver->iterations();
-  }
+    iterations[c] = s.solver->iterations();
+  });
+  precompute_iterations += iterations[0] + iterations[1] + iterations[2];
 }
 
 void Resizing_solver::Impl::prepare_regions() {
@@ -584,14 +596,15 @@ void Resizing_solver::Impl::precompute_first_step() {
   std::vector<Eigen::Matrix3d> identity(mesh.tets.size(), Eigen::Matrix3d::Identity());
   for (std::size_t t = 0; t < mesh.tets.size(); ++t)
     if (tet_region[t] >= 0) identity[t].setZero();
-  for (int c = 0; c < 3; ++c) {
+  std::array<std::size_t, 3> iterations{};
+  for_each_axis([&](int c) {
     const Axis_system& s = axis[c];
     // fixed values are centre + box_scale * (face coordinate - centre)
     const Eigen::VectorXd centre =
         Eigen::VectorXd::Constant(Eigen::Index(s.fixed_vertices.size()), mesh.box.center(c));
     auto solve = [&](const Eigen::VectorXd& b) {
       Eigen::VectorXd x = s.solver->solve(b);
-      precompute_iterations += s.solver->iterations();
+      iterations[c] += s.solver->iterations();
       return x;
     };
     first_step[c].by_uniform_scale = solve(s.free_part(content_rhs(c, identity)));
@@ -617,7 +630,8 @@ void Resizing_solver::Impl::precompute_first_step() {
       }
       first_step[c].regions.push_back(std::move(b));
     }
-  }
+  });
+  precompute_iterations += iterations[0] + iterations[1] + iterations[2];
 }
 
 void Resizing_solver::Impl::first_global_step(const Vec3& scale, double uniform_scale,
@@ -654,8 +668,8 @@ std::size_t Resizing_solver::Impl::global_step(const Vec3& scale,
                                                const Symmetry_values& symmetry,
                                                std::vector<Vec3>& x) const {
   const Axis_box target_box = mesh.box.scaled(scale);
-  std::size_t iterations = 0;
-  for (int c = 0; c < 3; ++c) {
+  std::array<std::size_t, 3> iterations{};
+  for_each_axis([&](int c) {  // each sets its own coordinate of x
     const Axis_system& s = axis[c];
     Eigen::VectorXd full = content_rhs(c, targets);
     for (std::size_t r = 0; r < regions.size(); ++r) add_region_rhs(c, r, motions[r], full);
@@ -667,10 +681,10 @@ std::size_t Resizing_solver::Impl::global_step(const Vec3& scale,
     const Eigen::VectorXd guess =
         options.pcg_warm_start ? free_values(c, x) : Eigen::VectorXd::Zero(rhs.size());
     const Eigen::VectorXd solution = s.solver->solve(rhs, guess);
-    iterations += s.solver->iterations();
+    iterations[c] = s.solver->iterations();
     set_coordinate(c, solution, target_box, x);
-  }
-  return iterations;
+  });
+  return iterations[0] + iterations[1] + iterations[2];
 }
 
 Resizing_solver::Resizing_solver(const Protective_mesh& mesh, const std::vector<double>& importance,
@@ -687,6 +701,7 @@ Resizing_solver::Resizing_solver(const Protective_mesh& mesh, const std::vector<
     throw Input_error("the PCG tolerance must lie in (0, 1), with at least one iteration");
   m_impl->mesh = mesh;
   m_impl->options = options;
+  m_impl->axes_at_once = options.concurrent_axes && internal::may_solve_concurrently(options);
   for (const Region_constraint& k : regions) {
     if (k.points.empty()) throw Input_error("a region constraint has no points");
     if (!(k.weight > 0) || !std::isfinite(k.weight))
@@ -716,6 +731,7 @@ const Solver_options& Resizing_solver::options() const { return m_impl->options;
 double Resizing_solver::factor_seconds() const { return m_impl->factor_seconds; }
 
 std::size_t Resizing_solver::precompute_iterations() const { return m_impl->precompute_iterations; }
+bool Resizing_solver::solves_axes_at_once() const { return m_impl->axes_at_once; }
 
 const char* Resizing_solver::factorization_name() const {
   return linear_solver_name(m_impl->options.linear_solver);

@@ -8,6 +8,8 @@
 #include <Eigen/CholmodSupport>
 #endif
 
+#include <dlfcn.h>
+
 #include <cstdio>
 #include <type_traits>
 
@@ -76,7 +78,30 @@ class Pcg_solver final : public Sparse_spd_solver {
       m_cg;
 };
 
+// One of OpenBLAS's own controls, or null: CHOLMOD calls whichever BLAS is
+// the system's libblas.so.3 (Debian's alternatives), so it is looked up by
+// name when the program runs.
+template <class Function>
+Function* openblas_control(const char* name) {
+  return reinterpret_cast<Function*>(dlsym(RTLD_DEFAULT, name));
+}
+
+// A threaded OpenBLAS locks what its calls share, and at one thread runs
+// each call on the caller's thread; a serial one has no locks
+// (OpenMathLib/OpenBLAS#2164), and its OpenMP build resets its thread count
+// on every call (OpenMathLib/OpenBLAS#5806).
+bool blas_takes_concurrent_calls() {
+  const auto parallel = openblas_control<int()>("openblas_get_parallel");
+  const auto threads = openblas_control<int()>("openblas_get_num_threads");
+  constexpr int pthreads_build = 1;
+  return parallel && threads && parallel() == pthreads_build && threads() == 1;
+}
+
 }  // namespace
+
+bool may_solve_concurrently(const Solver_options& options) {
+  return options.linear_solver != Linear_solver::cholmod || blas_takes_concurrent_calls();
+}
 
 std::unique_ptr<Sparse_spd_solver> make_sparse_spd_solver(const Solver_options& options) {
   validate_linear_solver(options.linear_solver);
@@ -91,6 +116,12 @@ std::unique_ptr<Sparse_spd_solver> make_sparse_spd_solver(const Solver_options& 
 }
 
 }  // namespace internal
+
+bool use_one_blas_thread() {
+  if (const auto set_threads = internal::openblas_control<void(int)>("openblas_set_num_threads"))
+    set_threads(1);
+  return internal::blas_takes_concurrent_calls();
+}
 
 Linear_solver default_linear_solver() {
 #ifdef CAR3_HAS_CHOLMOD

@@ -39,6 +39,10 @@ class Sparse_spd_solver {
 /// the back end `options.linear_solver`; throws `Input_error` if this build lacks it
 std::unique_ptr<Sparse_spd_solver> make_sparse_spd_solver(const Solver_options& options);
 
+/// whether solvers of `options.linear_solver` may run on several threads at
+/// once (see `Solver_options::concurrent_axes`)
+bool may_solve_concurrently(const Solver_options& options);
+
 }  // namespace internal
 }  // namespace Content_aware_resizing_3
 }  // namespace CGAL

@@ -31,7 +31,10 @@ endif()
 set(CAR3_TEST_TIMEOUT_SCALE 1 CACHE STRING "Factor on the tests' CTest timeouts")
 math(EXPR car3_test_timeout "600 * ${CAR3_TEST_TIMEOUT_SCALE}")
 math(EXPR car3_cli_timeout "900 * ${CAR3_TEST_TIMEOUT_SCALE}")
-gtest_discover_tests(car_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${car3_test_timeout})
+# a threaded OpenBLAS at one thread, as car_resize sets it: the solvers run
+# their three axes at once (Solver_options::concurrent_axes)
+gtest_discover_tests(car_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT ${car3_test_timeout} ENVIRONMENT OPENBLAS_NUM_THREADS=1)
 
 # The command-line contract, exercised through the real executables.
 add_test(NAME cli_contract

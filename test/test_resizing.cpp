@@ -272,6 +272,39 @@ TEST_F(Barbell, TheLinearSolversAgreeAndTheWarmStartSavesIterations) {
   }
 }
 
+// The three coordinate systems solved at once give what they give one
+// after the other, bit for bit: each writes its own coordinate only.
+TEST_F(Barbell, TheAxesSolvedAtOnceGiveTheSequentialResultExactly) {
+  std::vector<CAR::Linear_solver> back_ends{CAR::Linear_solver::simplicial_ldlt,
+                                            CAR::Linear_solver::pcg};
+  if (CAR::default_linear_solver() == CAR::Linear_solver::cholmod)
+    back_ends.push_back(CAR::Linear_solver::cholmod);
+  // true on a threaded OpenBLAS, the one scripts/install-deps.sh installs
+  const bool cholmod_at_once = CAR::use_one_blas_thread();
+  for (const CAR::Linear_solver back_end : back_ends) {
+    auto solve = [&](bool at_once) {
+      CAR::Solver_options options;
+      options.iterations = 2;
+      options.steps = 2;
+      options.linear_solver = back_end;
+      options.concurrent_axes = at_once;
+      const CAR::Resizing_solver solver(resizer->protective_mesh(), resizer->mesh_importance(),
+                                        1000, {}, options, {mirror()});
+      const bool expected =
+          at_once && (back_end != CAR::Linear_solver::cholmod || cholmod_at_once);
+      EXPECT_EQ(solver.solves_axes_at_once(), expected) << CAR::linear_solver_name(back_end);
+      const CAR::Solve_result first = solver.solve({1.5, 1.2, 1}, {}, true);
+      CAR::Solve_result iterated = solver.solve({1.5, 1.2, 1}, {});
+      iterated.positions.insert(iterated.positions.end(), first.positions.begin(),
+                                first.positions.end());
+      return iterated;
+    };
+    const CAR::Solve_result at_once = solve(true), one_by_one = solve(false);
+    EXPECT_EQ(at_once.positions, one_by_one.positions) << CAR::linear_solver_name(back_end);
+    EXPECT_EQ(at_once.linear_iterations, one_by_one.linear_iterations);
+  }
+}
+
 // The global step is linear in the box scale once its targets are set, so
 // rescaling a solve is exact where the targets stay: the paper's energy
 // (none), and the precomputed first step while the smallest factor, its

@@ -33,6 +33,8 @@ int main(int argc, char* argv[]) {
     return EXIT_FAILURE;
   }
   const double length = PMP::bbox(mesh).xmax() - PMP::bbox(mesh).xmin();
+  // a threaded OpenBLAS at one thread: the solvers factorise the three axes at once
+  CAR::use_one_blas_thread();
   try {
     auto start = Clock::now();
     // without a scale, the vulnerability is measured for a stretch along any

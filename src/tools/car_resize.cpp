@@ -776,6 +776,7 @@ int run(const CAR::cli::Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  CAR::use_one_blas_thread();  // the solvers' three axes at once, not BLAS's threads beside TBB's
   try {
     const CAR::cli::Options options = CAR::cli::parse_command_line(argc, argv);
     if (options.help) {

@@ -36,7 +36,7 @@ enum class Energy {
 /// with the fastest iterations, and SimplicialLDLT factoring 3.5x slower than
 /// CHOLMOD at 140k tets.
 enum class Linear_solver {
-  /// CHOLMOD's supernodal Cholesky factorisation (METIS ordering); only in
+  /// CHOLMOD's supernodal Cholesky factorisation (AMD ordering); only in
   /// builds with CHOLMOD, where it is the default
   cholmod,
   /// Eigen's SimplicialLDLT factorisation (AMD ordering): the default
@@ -93,7 +93,26 @@ struct Solver_options {
   /// `pcg` only: start every global step from the previous iterate (false:
   /// from 0, for measuring what the warm start saves)
   bool pcg_warm_start = true;
+  /// factorise and solve the three coordinate systems at once, on TBB's
+  /// threads, where the back end may be called from several threads: always
+  /// for `simplicial_ldlt` and `pcg`; for `cholmod` only on a threaded
+  /// OpenBLAS set to one thread of its own (`use_one_blas_thread()`), since
+  /// a serial OpenBLAS has no locks and other BLAS are not known to be
+  /// safe. The results are the same either way, bit for bit.
+  bool concurrent_axes = true;
 };
+
+/// \ingroup PkgContentAwareResizing3Ref
+/// Sets a threaded OpenBLAS (Debian's `libopenblas0-pthread`, which
+/// `scripts/install-deps.sh` installs) to one thread, for the whole
+/// process, so that the CHOLMOD solvers run their three coordinate systems
+/// at once on TBB's threads instead (`Solver_options::concurrent_axes`;
+/// bench/RESULTS.md: the factorisations of bunny00 Loop 1's 47k
+/// tetrahedra 0.64 -> 0.43 s on 2 cores), and its own threads do not compete with
+/// TBB's. `car_resize` calls it first thing; `OPENBLAS_NUM_THREADS=1` does
+/// the same. Leaves any other BLAS alone. Returns whether the CHOLMOD
+/// solvers now run the axes at once.
+bool use_one_blas_thread();
 
 /// \ingroup PkgContentAwareResizing3Ref
 /// A point located in the protective mesh: the vertices of its tetrahedron
@@ -236,6 +255,9 @@ class Resizing_solver {
   /// conjugate-gradient iterations of the precomputed first step (0 for the
   /// direct solvers)
   std::size_t precompute_iterations() const;
+  /// whether this solver factorises and solves its three coordinate systems
+  /// at once (`Solver_options::concurrent_axes`)
+  bool solves_axes_at_once() const;
   /// name of the linear solver in use, `linear_solver_name()` of the options'
   const char* factorization_name() const;
 
