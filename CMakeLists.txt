@@ -92,7 +92,7 @@ endif()
 
 # what the command-line tools share: options, reports, pictures (libpng)
 add_library(car_tools STATIC src/tools/cache.cpp src/tools/cli_options.cpp src/tools/report.cpp src/tools/render.cpp
-                             src/tools/report_pictures.cpp src/tools/progress.cpp)
+                             src/tools/report_pictures.cpp src/tools/progress.cpp src/tools/huge_pages.cpp)
 target_include_directories(car_tools PUBLIC src/tools)
 target_link_libraries(car_tools PUBLIC content_aware_resizing_3 PNG::PNG)
 add_executable(car_resize src/tools/car_resize.cpp)

@@ -53,6 +53,7 @@
 #include <vector>
 
 #include "child_output.h"
+#include "huge_pages.h"
 #include "median.h"
 #include "render.h"
 #include "report.h"
@@ -462,6 +463,9 @@ void sweep_tets(const std::string& name, const std::string& file, const std::str
 }  // namespace
 
 int main(int argc, char** argv) {
+  // as car_resize, and for the children it starts: the floor and the peers
+  // are measured under the same allocation as the package
+  CAR::cli::restart_with_huge_pages(argv);
   try {
     const std::string self = std::filesystem::canonical("/proc/self/exe").string();
     const std::string mode = argc > 1 ? argv[1] : "";

@@ -171,6 +171,16 @@ for key in '"faces"' '"tets": [1-9]' '"retries"' '"saliency"' '"symmetry"' '"tet
            '"write"' '"total"' '"peak_memory_mb": [1-9]'; do
   check "timings have $key" grep -q "$key" timings.json
 done
+# car_resize restarts itself under glibc.malloc.hugetlb=1 where transparent
+# huge pages are not off; the result does not change
+thp=$(cat /sys/kernel/mm/transparent_hugepage/enabled 2>/dev/null)
+if [ -n "$thp" ] && [[ "$thp" != *"[never]"* ]]; then
+  check "--timings: malloc asks for huge pages" grep -q '"huge_pages": true' timings.json
+fi
+CAR3_NO_HUGE_PAGES=1 "$CAR_RESIZE" tv.off -o timed_small_pages.off --scale 1.5 1 1 --tets 8000 \
+  --timings small_pages.json --quiet
+check "CAR3_NO_HUGE_PAGES: no huge pages" grep -q '"huge_pages": false' small_pages.json
+check "CAR3_NO_HUGE_PAGES: the same result" cmp -s timed.off timed_small_pages.off
 "$CAR_RESIZE" tv.off -o cached_a.off --scale 1.5 1 1 --tets 8000 --cache cache --quiet
 check "--cache, first run: exit 0" test $? -eq 0
 check "--cache: one file" test "$(ls cache | wc -l)" -eq 1

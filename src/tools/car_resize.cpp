@@ -31,6 +31,7 @@
 
 #include "cache.h"
 #include "cli_options.h"
+#include "huge_pages.h"
 #include "progress.h"
 #include "report.h"
 #include "report_pictures.h"
@@ -567,6 +568,7 @@ int run(const CAR::cli::Options& o) {
                       .set("tets", tets)
                       .set("retries", retries)
                       .set("threads", tbb::this_task_arena::max_concurrency())
+                      .set("huge_pages", CAR::cli::malloc_asks_for_huge_pages())
                       .set("timings_s", Json(timings).set("total", seconds_since(start)))
                       .set("peak_memory_mb", CAR::cli::peak_memory_mb());
     CAR::cli::write_text_file(o.timings_file, record.dump() + "\n");
@@ -776,6 +778,7 @@ int run(const CAR::cli::Options& o) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  CAR::cli::restart_with_huge_pages(argv);
   CAR::use_one_blas_thread();  // the solvers' three axes at once, not BLAS's threads beside TBB's
   try {
     const CAR::cli::Options options = CAR::cli::parse_command_line(argc, argv);

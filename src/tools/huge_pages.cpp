@@ -1,0 +1,54 @@
+// Copyright (c) 2026 The Content_aware_resizing_3 authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "huge_pages.h"
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace CGAL {
+namespace Content_aware_resizing_3 {
+namespace cli {
+
+namespace {
+constexpr char tunable[] = "glibc.malloc.hugetlb";
+}  // namespace
+
+void restart_with_huge_pages(char** argv) {
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  const std::string set = tunables ? tunables : "";
+  if (set.find(tunable) != std::string::npos || std::getenv("CAR3_NO_HUGE_PAGES")) return;
+  // "always [madvise] never": malloc's advice helps unless they are off
+  std::string mode;
+  std::getline(std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled"), mode);
+  if (mode.empty() || mode.find("[never]") != std::string::npos) return;
+  std::error_code error;
+  const std::string self = std::filesystem::read_symlink("/proc/self/exe", error).string();
+  // run as `ld.so PROGRAM`, the kernel's program is the loader, not this one
+  if (error || self.find("/ld-linux") != std::string::npos) return;
+  const std::string value = (set.empty() ? "" : set + ":") + tunable + "=1";
+  if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
+  execv(self.c_str(), argv);
+  // not restarted: go on as started
+  if (tunables) setenv("GLIBC_TUNABLES", set.c_str(), 1);
+  else unsetenv("GLIBC_TUNABLES");
+}
+
+bool malloc_asks_for_huge_pages() {
+  const char* tunables = std::getenv("GLIBC_TUNABLES");
+  if (!tunables) return false;
+  const std::string set = tunables;
+  const std::string assignment = std::string(tunable) + "=";
+  const std::size_t at = set.rfind(assignment);  // glibc takes the last
+  if (at == std::string::npos) return false;
+  const std::size_t from = at + assignment.size();
+  const std::string value = set.substr(from, set.find(':', from) - from);
+  return !value.empty() && value != "0";
+}
+
+}  // namespace cli
+}  // namespace Content_aware_resizing_3
+}  // namespace CGAL
