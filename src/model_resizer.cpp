@@ -463,10 +463,17 @@ struct Model_resizer::Impl {
   void factor() {
     log("factorisation");
     const auto t0 = std::chrono::steady_clock::now();
-    solver = make_solver(schedule(), options.contrast);
-    retry_solvers.clear();
+    solver = make_solver(schedule(), options.contrast, 0);
     timings.factor = seconds_since(t0);
   }
+  /// the retries' systems no longer fit the settings
+  void drop_retry_systems() {
+    retry_solvers.clear();
+    kept_factorisations.clear();
+  }
+  // The factorisations of a prepared space (`Prepared_space::factorisations`),
+  // by attempt, each moved into the solver that takes it
+  mutable std::vector<std::string> kept_factorisations;
   // The retries' solvers, each built by the first resize() that needs it and
   // kept for the next targets until a setter changes the settings: a model
   // too stiff to follow the box at the full contrast (bunny00 Loop 1) retries
@@ -480,7 +487,7 @@ struct Model_resizer::Impl {
     std::unique_ptr<Resizing_solver>& kept = retry_solvers[std::size_t(attempt - 1)];
     if (!kept) {
       log("retry " + std::to_string(attempt) + ": factorisation");
-      kept = make_solver(retry_options(attempt), retry_contrast(attempt));
+      kept = make_solver(retry_options(attempt), retry_contrast(attempt), attempt);
     }
     return *kept;
   }
@@ -522,6 +529,7 @@ struct Model_resizer::Impl {
       if (transfer_too) transfer();
       prepare_regions();
       prepare_symmetries();
+      drop_retry_systems();
       factor();
     } catch (...) {
       state() = std::move(saved);
@@ -609,9 +617,19 @@ struct Model_resizer::Impl {
   /// `last_valid`: the last fold-free solve, if a later one folded
   Resizing_result solve_to_extent(const Resizing_solver& solver, const Vec3& scale,
                                   std::optional<Resizing_result>& last_valid) const;
-  std::unique_ptr<Resizing_solver> make_solver(const Solver_options& s, double contrast) const {
-    return std::make_unique<Resizing_solver>(mesh, mesh_importance, contrast, region_constraints,
-                                             s, symmetry_constraints);
+  /// the solver of `attempt` (0: the first), with its kept factorisation
+  std::unique_ptr<Resizing_solver> make_solver(const Solver_options& s, double contrast,
+                                               int attempt) const {
+    std::string kept;
+    if (std::size_t(attempt) < kept_factorisations.size())
+      kept = std::move(kept_factorisations[std::size_t(attempt)]);
+    auto solver = std::make_unique<Resizing_solver>(mesh, mesh_importance, contrast,
+                                                    region_constraints, s, symmetry_constraints, kept);
+    if (!kept.empty())
+      log(solver->factorisations_taken() == 3
+              ? "the prepared space's factorisations taken"
+              : "the prepared space's factorisations do not fit: factorised");
+    return solver;
   }
 };
 
@@ -714,6 +732,7 @@ void Model_resizer::Impl::adopt(Prepared_space prepared) {
   sample_embedding = std::move(prepared.samples);
   slice_embedding();
   mesh_importance = std::move(prepared.mesh_importance);
+  kept_factorisations = std::move(prepared.factorisations);
 }
 
 Prepared_space Model_resizer::prepare_space(
@@ -747,7 +766,19 @@ bool Model_resizer::may_mirror(const std::vector<Vec3>& points,
 }
 
 Prepared_space Model_resizer::prepared() const {
-  return {m_impl->mesh, m_impl->sample_embedding, m_impl->mesh_importance};
+  const Impl& m = *m_impl;
+  std::vector<std::string> factorisations{m.solver->factorisations()};
+  const std::size_t attempts = std::max(m.retry_solvers.size() + 1, m.kept_factorisations.size());
+  for (std::size_t attempt = 1; attempt < attempts; ++attempt) {
+    const Resizing_solver* built =
+        attempt <= m.retry_solvers.size() ? m.retry_solvers[attempt - 1].get() : nullptr;
+    if (built) factorisations.push_back(built->factorisations());
+    else if (attempt < m.kept_factorisations.size())  // not needed yet
+      factorisations.push_back(m.kept_factorisations[attempt]);
+    else factorisations.emplace_back();
+  }
+  while (!factorisations.empty() && factorisations.back().empty()) factorisations.pop_back();
+  return {m.mesh, m.sample_embedding, m.mesh_importance, std::move(factorisations)};
 }
 
 Model_resizer::~Model_resizer() = default;
@@ -946,7 +977,7 @@ Update_cost Model_resizer::set_region_targets(std::vector<Region_target> targets
     m.region_targets = std::move(targets);
     const Solver_options s = m.schedule();
     m.solver->set_schedule(s.steps, s.iterations, s.rotations);
-    m.retry_solvers.clear();  // built for the old schedule
+    m.drop_retry_systems();  // built for the old schedule
     return Update_cost::re_solve;
   }
   m.rebuild_system([&] { m.region_targets = std::move(targets); }, false);
@@ -989,7 +1020,7 @@ Update_cost Model_resizer::set_options(Resizing_options options) {
   }
   if (!new_system) {
     m.options = std::move(options);
-    m.retry_solvers.clear();  // the number of retries sets their contrasts
+    m.drop_retry_systems();  // the number of retries sets their contrasts
     return Update_cost::re_solve;
   }
   m.rebuild_system([&] { m.options = std::move(options); }, true);

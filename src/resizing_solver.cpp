@@ -15,6 +15,7 @@
 // solve time, and M_r is the content target of its tetrahedra. So the
 // matrix is fixed and every global step is back-substitution (or, with
 // PCG, iterations from the previous iterate).
+#include <CGAL/Content_aware_resizing_3/internal/bytes.h>
 #include <CGAL/Content_aware_resizing_3/internal/deformation_energy.h>
 #include <CGAL/Content_aware_resizing_3/internal/eigen_conversions.h>
 #include <CGAL/Content_aware_resizing_3/mean_value_coordinates_3.h>
@@ -30,6 +31,8 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <map>
 
 namespace CGAL {
@@ -138,6 +141,59 @@ Eigen::Vector3d embedded_position(const Embedded_point& e, const std::vector<Vec
   return p;
 }
 
+// One coordinate system's factorisation as `Resizing_solver::factorisations()`
+// keeps it: the bytes of its back end, and a hash of the matrix they factorise.
+struct Kept_factorisation {
+  std::uint64_t matrix_hash = 0;
+  std::string factor;
+};
+
+constexpr char factorisations_magic[] = "Content_aware_resizing_3 factorisations 1";
+
+// the pattern and values of a compressed matrix
+std::uint64_t matrix_hash(const Sparse& A) {
+  internal::Hash64 hash;
+  const std::int64_t size[2] = {A.rows(), A.nonZeros()};
+  hash.add(size, sizeof size);
+  hash.add(A.outerIndexPtr(), sizeof(int) * std::size_t(A.outerSize() + 1));
+  hash.add(A.innerIndexPtr(), sizeof(int) * std::size_t(A.nonZeros()));
+  hash.add(A.valuePtr(), sizeof(double) * std::size_t(A.nonZeros()));
+  return hash.value();
+}
+
+// the bytes' hash follows them, so that a damaged factor is not taken
+std::string write_factorisations(const std::array<Kept_factorisation, 3>& kept) {
+  internal::Writer w;
+  w.text(factorisations_magic);
+  for (const Kept_factorisation& k : kept) {
+    w.value(k.matrix_hash);
+    w.text(k.factor);
+  }
+  internal::Hash64 hash;
+  hash.add(w.bytes().data(), w.bytes().size());
+  w.value(hash.value());
+  return w.take();
+}
+
+// what write_factorisations() wrote, or none for other bytes
+std::array<Kept_factorisation, 3> read_factorisations(const std::string& bytes) {
+  constexpr std::size_t checksum = sizeof(std::uint64_t);
+  if (bytes.size() < checksum) return {};
+  internal::Hash64 hash;
+  hash.add(bytes.data(), bytes.size() - checksum);
+  std::uint64_t stored = 0;
+  std::memcpy(&stored, bytes.data() + bytes.size() - checksum, checksum);
+  if (hash.value() != stored) return {};
+  std::array<Kept_factorisation, 3> kept;
+  internal::Reader in(bytes, 0, bytes.size() - checksum);
+  std::string magic;
+  if (!in.text(magic) || magic != factorisations_magic) return {};
+  for (Kept_factorisation& k : kept)
+    if (!in.value(k.matrix_hash) || !in.text(k.factor)) return {};
+  if (!in.at_end()) return {};
+  return kept;
+}
+
 }  // namespace
 
 struct Resizing_solver::Impl {
@@ -182,6 +238,7 @@ struct Resizing_solver::Impl {
     }
   }
   double factor_seconds = 0;
+  int factorisations_taken = 0;
   std::size_t precompute_iterations = 0;
 
   // per relation and pair, a value for the row of each axis
@@ -218,6 +275,7 @@ struct Resizing_solver::Impl {
     std::size_t unknowns = 0;                  // mesh vertices + affine parts
     Sparse free_fixed;                         // coupling of free to fixed unknowns
     std::unique_ptr<internal::Sparse_spd_solver> solver;
+    std::uint64_t matrix_hash = 0;             // of the matrix `solver` factorised
 
     /// the entries of `full` (one per unknown) at the free ones
     Eigen::VectorXd free_part(const Eigen::VectorXd& full) const {
@@ -332,7 +390,8 @@ struct Resizing_solver::Impl {
                          const std::vector<Region_motion>& motions, std::vector<Vec3>& x) const;
 
   void build(const std::vector<double>& importance, double contrast,
-             const std::vector<Symmetry_constraint>& symmetry_input);
+             const std::vector<Symmetry_constraint>& symmetry_input,
+             const std::string& kept_factorisations);
   Eigen::VectorXd content_rhs(int c, const std::vector<Eigen::Matrix3d>& targets) const;
   /// returns the conjugate-gradient iterations it took
   std::size_t global_step(const Vec3& scale, const std::vector<Region_motion>& motions,
@@ -341,7 +400,8 @@ struct Resizing_solver::Impl {
 };
 
 void Resizing_solver::Impl::build(const std::vector<double>& importance, double contrast,
-                                  const std::vector<Symmetry_constraint>& symmetry_input) {
+                                  const std::vector<Symmetry_constraint>& symmetry_input,
+                                  const std::string& kept_factorisations) {
   const std::size_t n = mesh.points.size();
   gradients.reserve(mesh.tets.size());
   for (const auto& t : mesh.tets) gradients.push_back(tet_gradients(mesh, t));
@@ -427,8 +487,18 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
     s.solver = internal::make_sparse_spd_solver(options);
   });
   const auto tf = std::chrono::steady_clock::now();
-  for_each_axis([&](int c) { axis[c].solver->compute(matrices[c]); });
+  const std::array<Kept_factorisation, 3> kept = read_factorisations(kept_factorisations);
+  std::array<int, 3> taken{};
+  for_each_axis([&](int c) {
+    Axis_system& s = axis[c];
+    s.matrix_hash = matrix_hash(matrices[c]);
+    const bool adopted = !kept[c].factor.empty() && kept[c].matrix_hash == s.matrix_hash &&
+                         s.solver->adopt(matrices[c], kept[c].factor);
+    if (adopted) ++taken[c];
+    else s.solver->compute(matrices[c]);
+  });
   factor_seconds += seconds_since(tf);
+  factorisations_taken = taken[0] + taken[1] + taken[2];
   precompute_box_scale_response();
   if (options.energy == Energy::similarity) precompute_first_step();
 }
@@ -690,7 +760,8 @@ std::size_t Resizing_solver::Impl::global_step(const Vec3& scale,
 Resizing_solver::Resizing_solver(const Protective_mesh& mesh, const std::vector<double>& importance,
                                  double contrast, std::vector<Region_constraint> regions,
                                  const Solver_options& options,
-                                 std::vector<Symmetry_constraint> symmetries)
+                                 std::vector<Symmetry_constraint> symmetries,
+                                 const std::string& kept_factorisations)
     : m_impl(std::make_unique<Impl>()) {
   if (importance.size() != mesh.points.size())
     throw std::invalid_argument("Resizing_solver: one importance value per mesh vertex expected");
@@ -713,7 +784,7 @@ Resizing_solver::Resizing_solver(const Protective_mesh& mesh, const std::vector<
   for (const Symmetry_constraint& k : symmetries)
     if (!(k.weight >= 0) || !std::isfinite(k.weight))
       throw Input_error("symmetry weights must be finite and non-negative");
-  m_impl->build(importance, contrast, symmetries);
+  m_impl->build(importance, contrast, symmetries, kept_factorisations);
 }
 
 Resizing_solver::~Resizing_solver() = default;
@@ -732,6 +803,16 @@ double Resizing_solver::factor_seconds() const { return m_impl->factor_seconds; 
 
 std::size_t Resizing_solver::precompute_iterations() const { return m_impl->precompute_iterations; }
 bool Resizing_solver::solves_axes_at_once() const { return m_impl->axes_at_once; }
+int Resizing_solver::factorisations_taken() const { return m_impl->factorisations_taken; }
+
+std::string Resizing_solver::factorisations() const {
+  std::array<Kept_factorisation, 3> kept;
+  for (int c = 0; c < 3; ++c) {
+    kept[c] = {m_impl->axis[c].matrix_hash, m_impl->axis[c].solver->factor_bytes()};
+    if (kept[c].factor.empty()) return {};
+  }
+  return write_factorisations(kept);
+}
 
 const char* Resizing_solver::factorization_name() const {
   return linear_solver_name(m_impl->options.linear_solver);

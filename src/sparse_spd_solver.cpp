@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "sparse_spd_solver.h"
 
+#include <CGAL/Content_aware_resizing_3/internal/bytes.h>
+
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #ifdef CAR3_HAS_CHOLMOD
@@ -18,6 +20,78 @@ namespace Content_aware_resizing_3 {
 namespace internal {
 namespace {
 
+#ifdef CAR3_HAS_CHOLMOD
+// CHOLMOD's supernodal LL^T, whose factor can be written as bytes and taken
+// back (a cached run then skips the factorisations, about half its time)
+class Supernodal_llt : public Eigen::CholmodSupernodalLLT<Sparse_spd_solver::Matrix> {
+ public:
+  std::string factor_bytes() const {
+    const cholmod_factor* L = m_cholmodFactor;
+    if (!L || !m_factorizationIsOk || !L->is_super || !L->is_ll || L->itype != CHOLMOD_INT ||
+        L->xtype != CHOLMOD_REAL || L->dtype != CHOLMOD_DOUBLE)
+      return {};
+    Writer w;
+    for (const std::size_t size : {L->n, L->nsuper, L->ssize, L->xsize, L->maxcsize, L->maxesize})
+      w.value(std::uint64_t(size));
+    w.value(std::int32_t(L->ordering));
+    const std::size_t supernodes = L->nsuper + 1;
+    for (const auto& [array, size] : {std::pair{L->Perm, L->n}, {L->ColCount, L->n},
+                                      {L->super, supernodes}, {L->pi, supernodes},
+                                      {L->px, supernodes}, {L->s, L->ssize}})
+      w.array(static_cast<const int*>(array), size);
+    w.array(static_cast<const double*>(L->x), L->xsize);
+    return w.take();
+  }
+
+  /// takes `bytes` as the factor of a matrix of `n` rows; false, changing
+  /// nothing, unless they are a supernodal factor of that size that
+  /// CHOLMOD's own check passes
+  bool adopt(const std::string& bytes, std::size_t n) {
+    Reader in(bytes, 0, bytes.size());
+    std::uint64_t rows = 0, nsuper = 0, ssize = 0, xsize = 0, maxcsize = 0, maxesize = 0;
+    std::int32_t ordering = 0;
+    for (std::uint64_t* size : {&rows, &nsuper, &ssize, &xsize, &maxcsize, &maxesize})
+      if (!in.value(*size)) return false;
+    if (!in.value(ordering) || rows != n) return false;
+    // the arrays must fit in the bytes before anything is allocated for them
+    for (const std::uint64_t size : {rows, nsuper, ssize, xsize})
+      if (size > bytes.size()) return false;
+    if (4 * (2 * rows + 3 * (nsuper + 1) + ssize) + 8 * xsize > bytes.size()) return false;
+    cholmod_factor* L = cholmod_allocate_factor(n, &cholmod());
+    if (!L) return false;
+    L->nsuper = nsuper;
+    L->ssize = ssize;
+    L->xsize = xsize;
+    L->maxcsize = maxcsize;
+    L->maxesize = maxesize;
+    L->ordering = ordering;
+    L->super = cholmod_malloc(nsuper + 1, sizeof(int), &cholmod());
+    L->pi = cholmod_malloc(nsuper + 1, sizeof(int), &cholmod());
+    L->px = cholmod_malloc(nsuper + 1, sizeof(int), &cholmod());
+    L->s = cholmod_malloc(ssize, sizeof(int), &cholmod());
+    L->x = cholmod_malloc(xsize, sizeof(double), &cholmod());
+    L->is_ll = L->is_super = L->is_monotonic = true;
+    L->xtype = CHOLMOD_REAL;
+    L->minor = n;
+    bool read = L->super && L->pi && L->px && L->s && L->x;
+    for (const auto& [array, size] : {std::pair{L->Perm, n}, {L->ColCount, n},
+                                      {L->super, nsuper + 1}, {L->pi, nsuper + 1},
+                                      {L->px, nsuper + 1}, {L->s, ssize}})
+      read = read && in.array(static_cast<int*>(array), size);
+    read = read && in.array(static_cast<double*>(L->x), xsize) && in.at_end();
+    if (!read || !cholmod_check_factor(L, &cholmod())) {
+      cholmod_free_factor(&L, &cholmod());
+      return false;
+    }
+    if (m_cholmodFactor) cholmod_free_factor(&m_cholmodFactor, &cholmod());
+    m_cholmodFactor = L;
+    m_info = Eigen::Success;
+    m_analysisIsOk = m_factorizationIsOk = true;
+    return true;
+  }
+};
+#endif
+
 template <class Factorization>
 class Direct_solver final : public Sparse_spd_solver {
  public:
@@ -26,7 +100,7 @@ class Direct_solver final : public Sparse_spd_solver {
     // AMD alone: CHOLMOD's default also tries METIS, which on the 8k-vertex
     // systems of 47k tets cost more than it saved (the whole solver setup
     // 0.96-0.97 s against 1.14-1.18 s, back-substitutions no slower)
-    if constexpr (std::is_same_v<Factorization, Eigen::CholmodSupernodalLLT<Matrix>>) {
+    if constexpr (keeps_factor) {
       m_factor.cholmod().nmethods = 1;
       m_factor.cholmod().method[0].ordering = CHOLMOD_AMD;
     }
@@ -40,8 +114,21 @@ class Direct_solver final : public Sparse_spd_solver {
   Eigen::VectorXd solve(const Eigen::VectorXd& b, const Eigen::VectorXd&) const override {
     return m_factor.solve(b);
   }
+#ifdef CAR3_HAS_CHOLMOD
+  std::string factor_bytes() const override {
+    if constexpr (keeps_factor) return m_factor.factor_bytes();
+    return {};
+  }
+  bool adopt(const Matrix& A, const std::string& bytes) override {
+    if constexpr (keeps_factor) return m_factor.adopt(bytes, std::size_t(A.rows()));
+    return false;
+  }
+#endif
 
  private:
+#ifdef CAR3_HAS_CHOLMOD
+  static constexpr bool keeps_factor = std::is_same_v<Factorization, Supernodal_llt>;
+#endif
   Factorization m_factor;
 };
 
@@ -108,7 +195,7 @@ std::unique_ptr<Sparse_spd_solver> make_sparse_spd_solver(const Solver_options& 
   using Matrix = Sparse_spd_solver::Matrix;
 #ifdef CAR3_HAS_CHOLMOD
   if (options.linear_solver == Linear_solver::cholmod)
-    return std::make_unique<Direct_solver<Eigen::CholmodSupernodalLLT<Matrix>>>();
+    return std::make_unique<Direct_solver<Supernodal_llt>>();
 #endif
   if (options.linear_solver == Linear_solver::pcg)
     return std::make_unique<Pcg_solver>(options.pcg_tolerance, options.pcg_max_iterations);

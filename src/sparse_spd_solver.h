@@ -11,6 +11,7 @@
 
 #include <Eigen/SparseCore>
 #include <memory>
+#include <string>
 
 namespace CGAL {
 namespace Content_aware_resizing_3 {
@@ -34,6 +35,13 @@ class Sparse_spd_solver {
   }
   /// conjugate-gradient iterations of the last solve (0 for direct solvers)
   virtual std::size_t iterations() const { return 0; }
+  /// the factorisation as bytes that `adopt()` takes back (on this build),
+  /// or nothing if this back end keeps none (only CHOLMOD's does)
+  virtual std::string factor_bytes() const { return {}; }
+  /// takes `bytes` of `factor_bytes()` as the factorisation of A, which the
+  /// caller has checked they were made for; false, changing nothing, unless
+  /// they are a valid factorisation of A's size
+  virtual bool adopt(const Matrix& /*A*/, const std::string& /*bytes*/) { return false; }
 };
 
 /// the back end `options.linear_solver`; throws `Input_error` if this build lacks it

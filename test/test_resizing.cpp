@@ -305,6 +305,38 @@ TEST_F(Barbell, TheAxesSolvedAtOnceGiveTheSequentialResultExactly) {
   }
 }
 
+// A solver given another's factorisations gives its result bit for bit;
+// bytes made for another matrix, or damaged, are ignored (it factorises).
+TEST_F(Barbell, KeptFactorisationsGiveTheFreshResultAndOnlyForTheirMatrix) {
+  const CAR::Protective_mesh& mesh = resizer->protective_mesh();
+  auto solver = [&](double contrast, const std::string& kept, CAR::Linear_solver back_end) {
+    CAR::Solver_options options;
+    options.iterations = 2;
+    options.linear_solver = back_end;
+    return CAR::Resizing_solver(mesh, resizer->mesh_importance(), contrast, {}, options,
+                                {mirror()}, kept);
+  };
+  const CAR::Vec3 target{1.5, 1.2, 1};
+  EXPECT_TRUE(solver(1000, "", CAR::Linear_solver::simplicial_ldlt).factorisations().empty());
+  EXPECT_TRUE(solver(1000, "", CAR::Linear_solver::pcg).factorisations().empty());
+  if (CAR::default_linear_solver() != CAR::Linear_solver::cholmod) GTEST_SKIP() << "no CHOLMOD";
+  const auto cholmod = CAR::Linear_solver::cholmod;
+  const CAR::Resizing_solver fresh = solver(1000, "", cholmod);
+  const std::string kept = fresh.factorisations();
+  ASSERT_FALSE(kept.empty());
+  const CAR::Resizing_solver adopted = solver(1000, kept, cholmod);
+  EXPECT_EQ(adopted.solve(target).positions, fresh.solve(target).positions);
+  EXPECT_EQ(adopted.factorisations(), kept);
+  // another contrast: another matrix, whose own factorisation is used
+  EXPECT_EQ(solver(100, kept, cholmod).solve(target).positions,
+            solver(100, "", cholmod).solve(target).positions);
+  std::string damaged = kept;
+  damaged[damaged.size() / 2] ^= 1;  // inside a factor's values
+  EXPECT_EQ(solver(1000, damaged, cholmod).solve(target).positions, fresh.solve(target).positions);
+  EXPECT_EQ(solver(1000, kept.substr(0, kept.size() / 3), cholmod).solve(target).positions,
+            fresh.solve(target).positions);
+}
+
 // The global step is linear in the box scale once its targets are set, so
 // rescaling a solve is exact where the targets stay: the paper's energy
 // (none), and the precomputed first step while the smallest factor, its
@@ -503,6 +535,10 @@ TEST(Resizing, APreparedSpaceGivesTheFreshResizersResult) {
                                    fresh.prepared());
   EXPECT_EQ(adopted.timings().tetmesh, 0);
   EXPECT_EQ(adopted.protective_mesh().tets, fresh.protective_mesh().tets);
+  // the factorisations come along (CHOLMOD's only), and come back out
+  const bool kept = CAR::default_linear_solver() == CAR::Linear_solver::cholmod;
+  EXPECT_EQ(fresh.prepared().factorisations.size(), kept ? 1u : 0u);
+  EXPECT_EQ(adopted.prepared().factorisations, fresh.prepared().factorisations);
   for (const CAR::Vec3& scale : {CAR::Vec3{1.5, 1, 1}, CAR::Vec3{1, 1.2, 0.8}}) {
     const CAR::Resizing_result a = fresh.resize(scale), b = adopted.resize(scale);
     EXPECT_EQ(a.points, b.points);
@@ -647,6 +683,18 @@ TEST(Resizing, AnExtentOutOfReachIsRetriedAtALowerContrast) {
   const CAR::Axis_box box = CAR::bounding_box(soup.points).scaled(scale);
   for (int a = 0; a < 3; ++a)
     EXPECT_LE(CAR::extent_error(retried.points, box)[a], options.extent_tolerance) << "axis " << a;
+
+  // the retry's factorisation is kept with the space, and taken back
+  if (CAR::default_linear_solver() == CAR::Linear_solver::cholmod) {
+    CAR::Prepared_space prepared = resizer.prepared();
+    ASSERT_EQ(prepared.factorisations.size(), 2u);
+    lines.clear();
+    const CAR::Model_resizer adopted(soup.points, triangles, importance.importance, options, {},
+                                     std::move(prepared));
+    EXPECT_EQ(adopted.resize(scale).points, retried.points);
+    EXPECT_EQ(std::count(lines.begin(), lines.end(), "the prepared space's factorisations taken"),
+              2);
+  }
 
   CAR::Resizing_options no_retries = resizer.options();
   no_retries.retries = 0;

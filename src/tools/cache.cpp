@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cache.h"
 
+#include <CGAL/Content_aware_resizing_3/internal/bytes.h>
 #include <CGAL/Content_aware_resizing_3/internal/whole_file.h>
 #include <CGAL/Content_aware_resizing_3/version.h>
 #include <CGAL/version.h>
@@ -22,107 +23,18 @@ namespace Content_aware_resizing_3 {
 namespace cli {
 namespace {
 
+using internal::Hash64;
+using internal::Reader;
+using internal::Writer;
+
 // bumped whenever the layout or what is cached changes
-constexpr char magic[] = "car_resize cache 1";
-
-// A 64-bit hash in MurmurHash3's manner: 8-byte words, each mixed in, the
-// tail as one short word, and the final avalanche
-class Hash64 {
- public:
-  void add(const void* data, std::size_t size) {
-    const auto* bytes = static_cast<const unsigned char*>(data);
-    std::size_t i = 0;
-    for (; i + 8 <= size; i += 8) {
-      std::uint64_t word;
-      std::memcpy(&word, bytes + i, 8);
-      mix(word);
-    }
-    if (i < size) {
-      std::uint64_t word = 0;
-      std::memcpy(&word, bytes + i, size - i);
-      mix(word ^ (std::uint64_t(size - i) << 56));
-    }
-  }
-  void add(const std::string& s) {
-    const std::uint64_t size = s.size();
-    add(&size, sizeof size);  // so that "ab","c" and "a","bc" differ
-    add(s.data(), s.size());
-  }
-  std::uint64_t value() const {
-    std::uint64_t h = m_hash;
-    h ^= h >> 33;
-    h *= 0xff51afd7ed558ccdULL;
-    h ^= h >> 33;
-    h *= 0xc4ceb9fe1a85ec53ULL;
-    return h ^ (h >> 33);
-  }
-
- private:
-  static std::uint64_t rotl(std::uint64_t x, int r) { return (x << r) | (x >> (64 - r)); }
-  void mix(std::uint64_t word) {
-    word = rotl(word * 0x87c37b91114253d5ULL, 31) * 0x4cf5ad432745937fULL;
-    m_hash = rotl(m_hash ^ word, 27) * 5 + 0x52dce729;
-  }
-  std::uint64_t m_hash = 0x9e3779b97f4a7c15ULL;
-};
+constexpr char magic[] = "car_resize cache 2";
 
 std::string file_contents(const std::string& path) {
   std::optional<std::string> bytes = internal::read_whole_file(path);
   if (!bytes) throw Input_error(path + ": cannot be read");
   return std::move(*bytes);
 }
-
-// ---------------------------------------------------------------- writing
-
-class Writer {
- public:
-  template <class T>
-  void value(const T& v) {
-    static_assert(std::is_trivially_copyable_v<T>);
-    m_bytes.append(reinterpret_cast<const char*>(&v), sizeof v);
-  }
-  template <class T>
-  void values(const std::vector<T>& v) {
-    value(std::uint64_t(v.size()));
-    if (!v.empty()) m_bytes.append(reinterpret_cast<const char*>(v.data()), sizeof(T) * v.size());
-  }
-  const std::string& bytes() const { return m_bytes; }
-
- private:
-  std::string m_bytes;
-};
-
-// ---------------------------------------------------------------- reading
-
-// Reads what Writer wrote; any count beyond the bytes left fails the read
-// instead of allocating.
-class Reader {
- public:
-  /// reads bytes[begin, end)
-  Reader(const std::string& bytes, std::size_t begin, std::size_t end)
-      : m_bytes(bytes), m_at(begin), m_end(end) {}
-  template <class T>
-  bool value(T& v) {
-    if (m_end - m_at < sizeof v) return false;
-    std::memcpy(&v, m_bytes.data() + m_at, sizeof v);
-    m_at += sizeof v;
-    return true;
-  }
-  template <class T>
-  bool values(std::vector<T>& v) {
-    std::uint64_t n = 0;
-    if (!value(n) || n > (m_end - m_at) / sizeof(T)) return false;
-    v.resize(std::size_t(n));
-    if (n) std::memcpy(v.data(), m_bytes.data() + m_at, sizeof(T) * n);
-    m_at += sizeof(T) * n;
-    return true;
-  }
-  bool at_end() const { return m_at == m_end; }
-
- private:
-  const std::string& m_bytes;
-  std::size_t m_at, m_end;
-};
 
 void write_relation(Writer& w, const Symmetry_relation& r) {
   w.value(std::uint8_t(r.type == Symmetry_type::rigid));
@@ -266,9 +178,15 @@ std::optional<Cached_run> load_cached_run(const std::string& path, std::size_t i
     return std::nullopt;
   for (auto& mirror : mesh.mirror_vertex)
     if (!in.values(mirror)) return std::nullopt;
+  std::uint64_t factorisations = 0;
   if (!in.values(run.prepared.samples.tet) || !in.values(run.prepared.samples.weights) ||
-      !in.values(run.prepared.mesh_importance) || !in.at_end())
+      !in.values(run.prepared.mesh_importance) || !in.value(factorisations) ||
+      factorisations > bytes->size())
     return std::nullopt;
+  run.prepared.factorisations.resize(std::size_t(factorisations));
+  for (std::string& factorisation : run.prepared.factorisations)
+    if (!in.text(factorisation)) return std::nullopt;
+  if (!in.at_end()) return std::nullopt;
   // what the run indexes with before the resizer checks the prepared space
   try {
     check_polygon_soup(run.soup, path);
@@ -310,8 +228,15 @@ void save_cached_run(const std::string& path, const Cached_run& run) {
   w.values(run.prepared.samples.tet);
   w.values(run.prepared.samples.weights);
   w.values(run.prepared.mesh_importance);
+  w.value(std::uint64_t(run.prepared.factorisations.size()));
+  // the factorisations (most of the bytes) follow as they are, uncopied
   Hash64 payload_hash;
   payload_hash.add(w.bytes().data(), w.bytes().size());
+  for (const std::string& factorisation : run.prepared.factorisations) {
+    const std::uint64_t size = factorisation.size();
+    payload_hash.add(&size, sizeof size);
+    payload_hash.add(factorisation.data(), factorisation.size());
+  }
   const std::uint64_t checksum = payload_hash.value();
 
   std::error_code ec;
@@ -321,6 +246,11 @@ void save_cached_run(const std::string& path, const Cached_run& run) {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     out.write(magic, sizeof magic);
     out.write(w.bytes().data(), std::streamsize(w.bytes().size()));
+    for (const std::string& factorisation : run.prepared.factorisations) {
+      const std::uint64_t size = factorisation.size();
+      out.write(reinterpret_cast<const char*>(&size), sizeof size);
+      out.write(factorisation.data(), std::streamsize(factorisation.size()));
+    }
     out.write(reinterpret_cast<const char*>(&checksum), sizeof checksum);
     if (!out.flush()) {
       std::filesystem::remove(temporary, ec);

@@ -3,7 +3,8 @@
 //
 // car_resize --cache DIR: what a resizing computes before it knows the
 // target (the parsed model, its importance, its symmetries and the prepared
-// protective space), kept in one binary file per model and set of options.
+// protective space with the systems' factorisations), kept in one binary
+// file per model and set of options.
 
 #ifndef CAR3_TOOLS_CACHE_H
 #define CAR3_TOOLS_CACHE_H

@@ -610,6 +610,8 @@ int run(const CAR::cli::Options& o) {
 
   options.symmetries = symmetries;
   bool prepared_from_cache = false;
+  // the systems the cache holds factorised: the first and its retries
+  const std::size_t cached_systems = cached ? cached->prepared.factorisations.size() : 0;
   CAR::Model_resizer resizer = [&] {
     if (cached) {
       try {
@@ -626,7 +628,12 @@ int run(const CAR::cli::Options& o) {
                           step_targets(o, 0, target_regions));
   }();
   const double init_seconds = seconds_since(start_init);
-  if (!cache_file.empty() && !prepared_from_cache) {
+  // after the first target, so that the factorisations of the retries it
+  // needed (`systems` in all) are kept too; again when a cached run
+  // factorised a retry the cache lacked
+  const auto keep_in_cache = [&](std::size_t systems) {
+    if (cache_file.empty() || (prepared_from_cache && systems <= cached_systems)) return;
+    log("writing the cache");
     t0 = Clock::now();
     CAR::Model_importance kept = importance;
     kept.saliency_seconds = kept.vulnerability_seconds = 0;
@@ -637,7 +644,7 @@ int run(const CAR::cli::Options& o) {
       std::cerr << "car_resize: warning: " << e.what() << "\n";
     }
     timings.set("cache_write", seconds_since(t0));
-  }
+  };
   // what the report tells of the protective mesh, as built for the input
   Json mesh_report = Json::object(), mirrored = Json::array();
   {
@@ -681,9 +688,17 @@ int run(const CAR::cli::Options& o) {
     }
     const std::vector<CAR::Region_target>& targets = resizer.region_targets();
     const auto resize_start = Clock::now();
-    Step_record step{scales[k], resizer.resize(scales[k]), resizer.timings().factor,
+    std::optional<CAR::Resizing_result> resized;
+    try {
+      resized = resizer.resize(scales[k]);
+    } catch (const CAR::Resizing_failure&) {  // after every retry: the preparation is kept
+      if (k == 0) keep_in_cache(std::size_t(options.retries) + 1);
+      throw;
+    }
+    Step_record step{scales[k], std::move(*resized), resizer.timings().factor,
                      resizer.solver_options(), Json::array()};
     step.resize_seconds = seconds_since(resize_start);
+    if (k == 0) keep_in_cache(std::size_t(step.result.retries_used) + 1);
     if (!step.result.extent_met)
       std::cerr << "car_resize: warning: the model's extent misses the target after every retry "
                    "(a model too stiff to follow the box: try a lower --contrast)\n";

@@ -413,10 +413,10 @@ options:
                      pictures (z; many scanned models have y up)
   --cache DIR        keep what does not depend on the target in DIR (made
                      if missing): the parsed model, its importance and
-                     symmetries, the protective mesh and the model's place in
-                     it, in one file per model and options (those not about
-                     the target or the output); a later run with another
-                     --scale skips them. The vulnerability is then measured
+                     symmetries, the protective mesh, the model's place in
+                     it and the systems' factorisations, in one file per
+                     model and options (those not about the target or the
+                     output); a later run with another --scale skips them. The vulnerability is then measured
                      for a stretch along any axis, as --analyze does without
                      --scale, so that one analysis serves every target
   --timings FILE     write the seconds of every stage, the peak memory and

@@ -186,12 +186,18 @@ struct Preparation_timings {
 /// and the importance transferred to it. `Model_resizer::prepared()` gives
 /// it, and `Model_resizer::prepare_space()` builds it without the system;
 /// the constructor that takes it back skips Mesh_3, the embedding and
-/// the transfer (`car_resize --cache DIR` keeps it on disk).
+/// the transfer, and the factorisations it holds (`car_resize --cache DIR`
+/// keeps it on disk).
 struct Prepared_space {
   Protective_mesh mesh;  ///< as `Model_resizer::protective_mesh()`
   /// the model's points, then the samples drawn on its large faces, located in `mesh`
   Embedding samples;
   std::vector<double> mesh_importance;  ///< as `Model_resizer::mesh_importance()`
+  /// the systems' factorisations (`Resizing_solver::factorisations()`) by
+  /// attempt: 0 the first system, k the k-th retry's, empty if not built
+  /// (or not kept by the linear solver). A resizer given this space takes
+  /// each where it was made for exactly its system, and factorises the others.
+  std::vector<std::string> factorisations;
 };
 
 /// \ingroup PkgContentAwareResizing3Ref
@@ -328,7 +334,8 @@ class Model_resizer {
   const Embedding& embedding() const;
   /// importance of the protective mesh's vertices
   const std::vector<double>& mesh_importance() const;
-  /// what the constructor built that no target changes, for a later
+  /// what the constructor built that no target changes, with the
+  /// factorisations of the retries `resize()` has needed so far, for a later
   /// resizer of the same model, importance and options (that of a
   /// `continued()` resizer, whose mesh is a deformed one, is not adopted)
   Prepared_space prepared() const;

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -209,11 +210,16 @@ class Resizing_solver {
   /// (`std::invalid_argument` if `importance` does not hold one value per
   /// mesh vertex or a region's tetrahedron is not one of the mesh), and
   /// `Resizing_failure` if the system is not positive definite or PCG does
-  /// not converge on the precomputed first step.
+  /// not converge on the precomputed first step. Each coordinate system
+  /// takes its factorisation from `kept_factorisations` (the
+  /// `factorisations()` of an earlier solver, perhaps from disk) instead of
+  /// factorising, where they hold one made for exactly its matrix and CHOLMOD's
+  /// check of the factor passes; any other bytes are ignored.
   Resizing_solver(const Protective_mesh& mesh, const std::vector<double>& importance,
                   double contrast, std::vector<Region_constraint> regions,
                   const Solver_options& options,
-                  std::vector<Symmetry_constraint> symmetries = {});
+                  std::vector<Symmetry_constraint> symmetries = {},
+                  const std::string& kept_factorisations = {});
   ~Resizing_solver();
   /// takes over the state of the moved-from solver, which may then only be
   /// destroyed or assigned to
@@ -255,6 +261,14 @@ class Resizing_solver {
   /// conjugate-gradient iterations of the precomputed first step (0 for the
   /// direct solvers)
   std::size_t precompute_iterations() const;
+  /// the three factorisations as bytes, each with a hash of its matrix, for
+  /// a later solver (`kept_factorisations`) of this build of the package;
+  /// empty unless the back end is `cholmod`. About 25 MB per axis at 47k
+  /// tetrahedra (bench/RESULTS.md).
+  std::string factorisations() const;
+  /// how many of the three systems took their factorisation from the
+  /// constructor's `kept_factorisations`
+  int factorisations_taken() const;
   /// whether this solver factorises and solves its three coordinate systems
   /// at once (`Solver_options::concurrent_axes`)
   bool solves_axes_at_once() const;
