@@ -524,15 +524,20 @@ struct Model_resizer::Impl {
     };
     auto saved = std::apply([](const auto&... member) { return std::make_tuple(member...); },
                             state());
+    // the retries' systems fit the old settings: kept aside until the new ones are built
+    auto saved_retries = std::move(retry_solvers);
+    auto saved_kept = std::move(kept_factorisations);
+    drop_retry_systems();
     try {
       change();
       if (transfer_too) transfer();
       prepare_regions();
       prepare_symmetries();
-      drop_retry_systems();
       factor();
     } catch (...) {
       state() = std::move(saved);
+      retry_solvers = std::move(saved_retries);
+      kept_factorisations = std::move(saved_kept);
       throw;
     }
   }
@@ -1010,7 +1015,8 @@ Update_cost Model_resizer::set_options(Resizing_options options) {
       s.iterations != t.iterations || s.rotations != t.rotations ||
       s.frame_alignment != t.frame_alignment || s.linear_solver != t.linear_solver ||
       s.pcg_tolerance != t.pcg_tolerance || s.pcg_max_iterations != t.pcg_max_iterations ||
-      s.pcg_warm_start != t.pcg_warm_start || o.contrast != options.contrast ||
+      s.pcg_warm_start != t.pcg_warm_start || s.concurrent_axes != t.concurrent_axes ||
+      o.contrast != options.contrast ||
       o.transfer != options.transfer || o.exterior_importance != options.exterior_importance ||
       o.symmetry_weight != options.symmetry_weight;
   if (new_mesh) {  // built aside, so that a failure leaves this resizer as it was

@@ -145,7 +145,7 @@ Eigen::Vector3d embedded_position(const Embedded_point& e, const std::vector<Vec
 // keeps it: the bytes of its back end, and a hash of the matrix they factorise.
 struct Kept_factorisation {
   std::uint64_t matrix_hash = 0;
-  std::string factor;
+  std::string_view factor;  // into the bytes read, or `factor_bytes()`
 };
 
 constexpr char factorisations_magic[] = "Content_aware_resizing_3 factorisations 1";
@@ -175,7 +175,7 @@ std::string write_factorisations(const std::array<Kept_factorisation, 3>& kept) 
   return w.take();
 }
 
-// what write_factorisations() wrote, or none for other bytes
+// what write_factorisations() wrote, viewed in `bytes`, or none for other bytes
 std::array<Kept_factorisation, 3> read_factorisations(const std::string& bytes) {
   constexpr std::size_t checksum = sizeof(std::uint64_t);
   if (bytes.size() < checksum) return {};
@@ -186,7 +186,7 @@ std::array<Kept_factorisation, 3> read_factorisations(const std::string& bytes) 
   if (hash.value() != stored) return {};
   std::array<Kept_factorisation, 3> kept;
   internal::Reader in(bytes, 0, bytes.size() - checksum);
-  std::string magic;
+  std::string_view magic;
   if (!in.text(magic) || magic != factorisations_magic) return {};
   for (Kept_factorisation& k : kept)
     if (!in.value(k.matrix_hash) || !in.text(k.factor)) return {};
@@ -806,10 +806,12 @@ bool Resizing_solver::solves_axes_at_once() const { return m_impl->axes_at_once;
 int Resizing_solver::factorisations_taken() const { return m_impl->factorisations_taken; }
 
 std::string Resizing_solver::factorisations() const {
+  std::array<std::string, 3> factors;
   std::array<Kept_factorisation, 3> kept;
   for (int c = 0; c < 3; ++c) {
-    kept[c] = {m_impl->axis[c].matrix_hash, m_impl->axis[c].solver->factor_bytes()};
-    if (kept[c].factor.empty()) return {};
+    factors[c] = m_impl->axis[c].solver->factor_bytes();
+    if (factors[c].empty()) return {};
+    kept[c] = {m_impl->axis[c].matrix_hash, factors[c]};
   }
   return write_factorisations(kept);
 }

@@ -12,6 +12,8 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <type_traits>
 
@@ -44,9 +46,9 @@ class Supernodal_llt : public Eigen::CholmodSupernodalLLT<Sparse_spd_solver::Mat
   }
 
   /// takes `bytes` as the factor of a matrix of `n` rows; false, changing
-  /// nothing, unless they are a supernodal factor of that size that
-  /// CHOLMOD's own check passes
-  bool adopt(const std::string& bytes, std::size_t n) {
+  /// nothing, unless they are a supernodal factor of that size whose
+  /// structure a solve can rely on and that CHOLMOD's own check passes
+  bool adopt(std::string_view bytes, std::size_t n) {
     Reader in(bytes, 0, bytes.size());
     std::uint64_t rows = 0, nsuper = 0, ssize = 0, xsize = 0, maxcsize = 0, maxesize = 0;
     std::int32_t ordering = 0;
@@ -79,15 +81,47 @@ class Supernodal_llt : public Eigen::CholmodSupernodalLLT<Sparse_spd_solver::Mat
                                       {L->px, nsuper + 1}, {L->s, ssize}})
       read = read && in.array(static_cast<int*>(array), size);
     read = read && in.array(static_cast<double*>(L->x), xsize) && in.at_end();
-    if (!read || !cholmod_check_factor(L, &cholmod())) {
+    const int print = cholmod().print;
+    cholmod().print = 0;  // a rejected factor is a miss, not an error on stdout
+    const bool valid = read && solvable_supernodes(*L) && cholmod_check_factor(L, &cholmod());
+    cholmod().print = print;
+    if (!valid) {
       cholmod_free_factor(&L, &cholmod());
       return false;
     }
     if (m_cholmodFactor) cholmod_free_factor(&m_cholmodFactor, &cholmod());
     m_cholmodFactor = L;
     m_info = Eigen::Success;
-    m_analysisIsOk = m_factorizationIsOk = true;
+    m_isInitialized = m_analysisIsOk = m_factorizationIsOk = true;
     return true;
+  }
+
+ private:
+  // What cholmod_solve indexes with and cholmod_check_factor does not fully
+  // check: the supernodes partition the columns, each one's rows and values
+  // lie where its neighbours' end, every row index is a row, and the
+  // workspace size `maxesize` holds each supernode's rows below its columns.
+  static bool solvable_supernodes(const cholmod_factor& L) {
+    const auto* super = static_cast<const int*>(L.super);
+    const auto* pi = static_cast<const int*>(L.pi);
+    const auto* px = static_cast<const int*>(L.px);
+    const auto* rows = static_cast<const int*>(L.s);
+    const std::int64_t n = std::int64_t(L.n), nsuper = std::int64_t(L.nsuper);
+    if (super[0] != 0 || super[nsuper] != n || pi[0] != 0 || px[0] != 0 ||
+        pi[nsuper] > std::int64_t(L.ssize) || px[nsuper] > std::int64_t(L.xsize))
+      return false;
+    std::int64_t below = 0;
+    for (std::int64_t s = 0; s < nsuper; ++s) {
+      const std::int64_t columns = std::int64_t(super[s + 1]) - super[s];
+      const std::int64_t rows_of_s = std::int64_t(pi[s + 1]) - pi[s];
+      if (columns < 1 || rows_of_s < columns ||
+          std::int64_t(px[s + 1]) - px[s] != columns * rows_of_s)
+        return false;
+      below = std::max(below, rows_of_s - columns);
+    }
+    for (std::int64_t k = 0; k < pi[nsuper]; ++k)
+      if (rows[k] < 0 || rows[k] >= n) return false;
+    return std::int64_t(L.maxesize) >= below;
   }
 };
 #endif
@@ -119,7 +153,7 @@ class Direct_solver final : public Sparse_spd_solver {
     if constexpr (keeps_factor) return m_factor.factor_bytes();
     return {};
   }
-  bool adopt(const Matrix& A, const std::string& bytes) override {
+  bool adopt(const Matrix& A, std::string_view bytes) override {
     if constexpr (keeps_factor) return m_factor.adopt(bytes, std::size_t(A.rows()));
     return false;
   }

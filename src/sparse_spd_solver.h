@@ -12,6 +12,7 @@
 #include <Eigen/SparseCore>
 #include <memory>
 #include <string>
+#include <string_view>
 
 namespace CGAL {
 namespace Content_aware_resizing_3 {
@@ -41,7 +42,7 @@ class Sparse_spd_solver {
   /// takes `bytes` of `factor_bytes()` as the factorisation of A, which the
   /// caller has checked they were made for; false, changing nothing, unless
   /// they are a valid factorisation of A's size
-  virtual bool adopt(const Matrix& /*A*/, const std::string& /*bytes*/) { return false; }
+  virtual bool adopt(const Matrix& /*A*/, std::string_view /*bytes*/) { return false; }
 };
 
 /// the back end `options.linear_solver`; throws `Input_error` if this build lacks it

@@ -4,6 +4,7 @@
 // The resizing against known answers: synthetic scenes whose important parts
 // are known, the literal paper energy, uniform targets, re-solves, and real
 // models from Debian's CGAL sample data.
+#include <CGAL/Content_aware_resizing_3/internal/bytes.h>
 #include <CGAL/Content_aware_resizing_3/internal/space_beside_detection.h>
 #include <CGAL/Content_aware_resizing_3/model_importance.h>
 #include <CGAL/Content_aware_resizing_3/model_io.h>
@@ -22,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <string>
 
 namespace CAR = CGAL::Content_aware_resizing_3;
@@ -325,16 +327,50 @@ TEST_F(Barbell, KeptFactorisationsGiveTheFreshResultAndOnlyForTheirMatrix) {
   const std::string kept = fresh.factorisations();
   ASSERT_FALSE(kept.empty());
   const CAR::Resizing_solver adopted = solver(1000, kept, cholmod);
+  EXPECT_EQ(fresh.factorisations_taken(), 0);
+  EXPECT_EQ(adopted.factorisations_taken(), 3);
   EXPECT_EQ(adopted.solve(target).positions, fresh.solve(target).positions);
   EXPECT_EQ(adopted.factorisations(), kept);
   // another contrast: another matrix, whose own factorisation is used
-  EXPECT_EQ(solver(100, kept, cholmod).solve(target).positions,
-            solver(100, "", cholmod).solve(target).positions);
+  const CAR::Resizing_solver other = solver(100, kept, cholmod);
+  EXPECT_EQ(other.factorisations_taken(), 0);
+  EXPECT_EQ(other.solve(target).positions, solver(100, "", cholmod).solve(target).positions);
+  auto taken = [&](const std::string& bytes) {
+    const CAR::Resizing_solver s = solver(1000, bytes, cholmod);
+    EXPECT_EQ(s.solve(target).positions, fresh.solve(target).positions);
+    return s.factorisations_taken();
+  };
   std::string damaged = kept;
-  damaged[damaged.size() / 2] ^= 1;  // inside a factor's values
-  EXPECT_EQ(solver(1000, damaged, cholmod).solve(target).positions, fresh.solve(target).positions);
-  EXPECT_EQ(solver(1000, kept.substr(0, kept.size() / 3), cholmod).solve(target).positions,
-            fresh.solve(target).positions);
+  damaged[damaged.size() / 2] ^= 1;  // inside a factor's values: the bytes' hash fails
+  EXPECT_EQ(taken(damaged), 0);
+  EXPECT_EQ(taken(kept.substr(0, kept.size() / 3)), 0);
+  // The first axis's factor with a wrong field and the hash made again:
+  // CHOLMOD's and the solver's own checks refuse it, the others are taken.
+  // Layout: the magic as a text, then per axis its matrix hash and its
+  // factor as a text: 6 sizes (n, nsuper, ssize, xsize, maxcsize,
+  // maxesize), the ordering, then counted arrays (Perm, ColCount, super,
+  // pi, px, the row indices s, the values x).
+  const std::size_t factor = 8 + std::string("Content_aware_resizing_3 factorisations 1").size() + 16;
+  auto field = [&](std::size_t at) {
+    std::uint64_t value = 0;
+    std::memcpy(&value, kept.data() + factor + at, sizeof value);
+    return value;
+  };
+  auto patched = [&](std::size_t at, const auto& value) {
+    std::string bytes = kept;
+    std::memcpy(bytes.data() + factor + at, &value, sizeof value);
+    CAR::internal::Hash64 hash;
+    hash.add(bytes.data(), bytes.size() - 8);
+    const std::uint64_t checksum = hash.value();
+    std::memcpy(bytes.data() + bytes.size() - 8, &checksum, 8);
+    return bytes;
+  };
+  const std::uint64_t n = field(0), nsuper = field(8), maxesize = field(40);
+  ASSERT_GT(maxesize, 0u);
+  EXPECT_EQ(taken(patched(40, maxesize)), 3);          // the same bytes, hashed again
+  EXPECT_EQ(taken(patched(40, std::uint64_t(0))), 2);  // no workspace for the rows below
+  const std::size_t first_row = 48 + 4 + 5 * 8 + 4 * (2 * n + 3 * (nsuper + 1)) + 8;
+  EXPECT_EQ(taken(patched(first_row, std::int32_t(n))), 2);  // a row past the last
 }
 
 // The global step is linear in the box scale once its targets are set, so
@@ -692,6 +728,7 @@ TEST(Resizing, AnExtentOutOfReachIsRetriedAtALowerContrast) {
     const CAR::Model_resizer adopted(soup.points, triangles, importance.importance, options, {},
                                      std::move(prepared));
     EXPECT_EQ(adopted.resize(scale).points, retried.points);
+  EXPECT_EQ(adopted.prepared().factorisations, resizer.prepared().factorisations);
     EXPECT_EQ(std::count(lines.begin(), lines.end(), "the prepared space's factorisations taken"),
               2);
   }

@@ -632,7 +632,11 @@ int run(const CAR::cli::Options& o) {
   // needed (`systems` in all) are kept too; again when a cached run
   // factorised a retry the cache lacked
   const auto keep_in_cache = [&](std::size_t systems) {
-    if (cache_file.empty() || (prepared_from_cache && systems <= cached_systems)) return;
+    // only CHOLMOD's factorisations are kept: with another solver a cached
+    // run has nothing to add
+    const bool new_factorisations =
+        options.solver.linear_solver == CAR::Linear_solver::cholmod && systems > cached_systems;
+    if (cache_file.empty() || (prepared_from_cache && !new_factorisations)) return;
     log("writing the cache");
     t0 = Clock::now();
     CAR::Model_importance kept = importance;

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "huge_pages.h"
 
+#include <sys/auxv.h>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -21,6 +22,8 @@ void restart_with_huge_pages(char** argv) {
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   const std::string set = tunables ? tunables : "";
   if (set.find(tunable) != std::string::npos || std::getenv("CAR3_NO_HUGE_PAGES")) return;
+  // glibc drops the tunables of a set-user-ID program: it would restart forever
+  if (getauxval(AT_SECURE)) return;
   // "always [madvise] never": malloc's advice helps unless they are off
   std::string mode;
   std::getline(std::ifstream("/sys/kernel/mm/transparent_hugepage/enabled"), mode);

@@ -17,9 +17,9 @@ namespace cli {
 /// solver's factors mostly cost on the benchmark machine (bench/RESULTS.md,
 /// "Huge pages"). Returns, doing nothing, where that cannot help or has been
 /// done: the tunable already set either way (so also in the restarted
-/// program and its children), `CAR3_NO_HUGE_PAGES` set, transparent huge
-/// pages off, or this program run through the dynamic loader; and if the
-/// restart fails.
+/// program and its children), `CAR3_NO_HUGE_PAGES` set, a set-user-ID
+/// program (whose tunables glibc drops), transparent huge pages off, or
+/// this program run through the dynamic loader; and if the restart fails.
 void restart_with_huge_pages(char** argv);
 
 /// whether this program's malloc runs under `glibc.malloc.hugetlb` set to

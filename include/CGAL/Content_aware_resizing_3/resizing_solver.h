@@ -109,7 +109,7 @@ struct Solver_options {
 /// process, so that the CHOLMOD solvers run their three coordinate systems
 /// at once on TBB's threads instead (`Solver_options::concurrent_axes`;
 /// bench/RESULTS.md: the factorisations of bunny00 Loop 1's 47k
-/// tetrahedra 0.64 -> 0.43 s on 2 cores), and its own threads do not compete with
+/// tetrahedra 0.59 -> 0.43 s on 2 cores), and its own threads do not compete with
 /// TBB's. `car_resize` calls it first thing; `OPENBLAS_NUM_THREADS=1` does
 /// the same. Leaves any other BLAS alone. Returns whether the CHOLMOD
 /// solvers now run the axes at once.
@@ -264,7 +264,7 @@ class Resizing_solver {
   /// the three factorisations as bytes, each with a hash of its matrix, for
   /// a later solver (`kept_factorisations`) of this build of the package;
   /// empty unless the back end is `cholmod`. About 25 MB per axis at 47k
-  /// tetrahedra (bench/RESULTS.md).
+  /// tetrahedra (bench/RESULTS.md, "Factorisations in the cache").
   std::string factorisations() const;
   /// how many of the three systems took their factorisation from the
   /// constructor's `kept_factorisations`

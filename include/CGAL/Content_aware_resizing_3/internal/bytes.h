@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstring>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -94,7 +95,7 @@ class Writer {
     value(std::uint64_t(n));
     if (n) m_bytes.append(reinterpret_cast<const char*>(data), sizeof(T) * n);
   }
-  void text(const std::string& s) { array(s.data(), s.size()); }
+  void text(std::string_view s) { array(s.data(), s.size()); }
   const std::string& bytes() const { return m_bytes; }
   std::string take() { return std::move(m_bytes); }
 
@@ -107,7 +108,7 @@ class Writer {
 class Reader {
  public:
   /// reads bytes[begin, end)
-  Reader(const std::string& bytes, std::size_t begin, std::size_t end)
+  Reader(std::string_view bytes, std::size_t begin, std::size_t end)
       : m_bytes(bytes), m_at(begin), m_end(end) {}
   template <class T>
   bool value(T& v) {
@@ -135,17 +136,24 @@ class Reader {
     m_at += sizeof(T) * n;
     return true;
   }
-  bool text(std::string& s) {
+  /// what `Writer::text()` wrote, as a view of the bytes read
+  bool text(std::string_view& s) {
     std::uint64_t n = 0;
     if (!value(n) || n > m_end - m_at) return false;
-    s.assign(m_bytes.data() + m_at, std::size_t(n));
+    s = m_bytes.substr(m_at, std::size_t(n));
     m_at += std::size_t(n);
+    return true;
+  }
+  bool text(std::string& s) {
+    std::string_view view;
+    if (!text(view)) return false;
+    s.assign(view);
     return true;
   }
   bool at_end() const { return m_at == m_end; }
 
  private:
-  const std::string& m_bytes;
+  std::string_view m_bytes;
   std::size_t m_at, m_end;
 };
 
