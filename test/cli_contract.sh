@@ -189,6 +189,9 @@ check "--cache: one file" test "$(ls cache | wc -l)" -eq 1
 check "--cache, another target: exit 0" test $? -eq 0
 check "--cache, another target: read from the cache" grep -q "reading the cache" hit_err.txt
 check "--cache, another target: no Mesh_3" grep -q '"tetmesh": 0,' hit.json
+if "$CAR_RESIZE" --version | grep -q CHOLMOD; then  # only CHOLMOD's factors are kept
+  check "--cache, another target: the factorisations taken" grep -q "factorisations taken" hit_err.txt
+fi
 "$CAR_RESIZE" tv.off -o fresh_b.off --scale 1 1.3 1 --tets 8000 --cache fresh_cache --quiet
 check "--cache: the cached run gives the fresh run's file" cmp -s cached_b.off fresh_b.off
 "$CAR_RESIZE" tv.off -o cached_a2.off --scale 1.5 1 1 --tets 8000 --cache cache --quiet
