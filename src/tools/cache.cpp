@@ -181,7 +181,7 @@ std::optional<Cached_run> load_cached_run(const std::string& path, std::size_t i
   std::uint64_t factorisations = 0;
   if (!in.values(run.prepared.samples.tet) || !in.values(run.prepared.samples.weights) ||
       !in.values(run.prepared.mesh_importance) || !in.value(factorisations) ||
-      factorisations > bytes->size())
+      factorisations > bytes->size() / sizeof(std::uint64_t))  // each at least its count
     return std::nullopt;
   run.prepared.factorisations.resize(std::size_t(factorisations));
   for (std::string& factorisation : run.prepared.factorisations)

@@ -335,7 +335,8 @@ class Model_resizer {
   /// importance of the protective mesh's vertices
   const std::vector<double>& mesh_importance() const;
   /// what the constructor built that no target changes, with the
-  /// factorisations of the retries `resize()` has needed so far, for a later
+  /// factorisations of the retries `resize()` has needed so far (and those
+  /// of a prepared space this resizer was given and has not needed), for a later
   /// resizer of the same model, importance and options (that of a
   /// `continued()` resizer, whose mesh is a deformed one, is not adopted)
   Prepared_space prepared() const;
