@@ -19,6 +19,7 @@
 #include <optional>
 #include <sstream>
 #include <tuple>
+#include <utility>
 
 namespace CGAL {
 namespace Content_aware_resizing_3 {
@@ -525,9 +526,8 @@ struct Model_resizer::Impl {
     auto saved = std::apply([](const auto&... member) { return std::make_tuple(member...); },
                             state());
     // the retries' systems fit the old settings: kept aside until the new ones are built
-    auto saved_retries = std::move(retry_solvers);
-    auto saved_kept = std::move(kept_factorisations);
-    drop_retry_systems();
+    auto saved_retries = std::exchange(retry_solvers, {});
+    auto saved_kept = std::exchange(kept_factorisations, {});
     try {
       change();
       if (transfer_too) transfer();
@@ -627,7 +627,7 @@ struct Model_resizer::Impl {
                                                int attempt) const {
     std::string kept;
     if (std::size_t(attempt) < kept_factorisations.size())
-      kept = std::move(kept_factorisations[std::size_t(attempt)]);
+      kept = std::exchange(kept_factorisations[std::size_t(attempt)], {});
     auto solver = std::make_unique<Resizing_solver>(mesh, mesh_importance, contrast,
                                                     region_constraints, s, symmetry_constraints, kept);
     if (!kept.empty())
@@ -772,16 +772,13 @@ bool Model_resizer::may_mirror(const std::vector<Vec3>& points,
 
 Prepared_space Model_resizer::prepared() const {
   const Impl& m = *m_impl;
-  std::vector<std::string> factorisations{m.solver->factorisations()};
-  const std::size_t attempts = std::max(m.retry_solvers.size() + 1, m.kept_factorisations.size());
-  for (std::size_t attempt = 1; attempt < attempts; ++attempt) {
-    const Resizing_solver* built =
-        attempt <= m.retry_solvers.size() ? m.retry_solvers[attempt - 1].get() : nullptr;
-    if (built) factorisations.push_back(built->factorisations());
-    else if (attempt < m.kept_factorisations.size())  // not needed yet
-      factorisations.push_back(m.kept_factorisations[attempt]);
-    else factorisations.emplace_back();
-  }
+  // those given and not needed yet (the others were taken: empty), then the built ones'
+  std::vector<std::string> factorisations = m.kept_factorisations;
+  factorisations.resize(std::max(factorisations.size(), m.retry_solvers.size() + 1));
+  factorisations[0] = m.solver->factorisations();
+  for (std::size_t attempt = 1; attempt <= m.retry_solvers.size(); ++attempt)
+    if (const auto& built = m.retry_solvers[attempt - 1])
+      factorisations[attempt] = built->factorisations();
   while (!factorisations.empty() && factorisations.back().empty()) factorisations.pop_back();
   return {m.mesh, m.sample_embedding, m.mesh_importance, std::move(factorisations)};
 }
