@@ -1,10 +1,10 @@
 // Copyright (c) 2026 The Content_aware_resizing_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Content_aware_resizing_3/internal/eigen_conversions.h>
 #include <CGAL/Content_aware_resizing_3/internal/index_point_map.h>
+#include <CGAL/Content_aware_resizing_3/internal/triangle_aabb_traits.h>
 #include <CGAL/Content_aware_resizing_3/internal/used_vertices.h>
 #include <CGAL/Content_aware_resizing_3/mesh_saliency.h>
 #include <CGAL/Content_aware_resizing_3/surface_geometry.h>
@@ -90,7 +90,7 @@ using Kernel = CGAL::Simple_cartesian<double>;
 using Triangle_3 = Kernel::Triangle_3;
 using Triangle_iterator = std::vector<Triangle_3>::const_iterator;
 using Aabb_primitive = CGAL::AABB_triangle_primitive<Kernel, Triangle_iterator>;
-using Aabb_tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Aabb_primitive>>;
+using Aabb_tree = CGAL::AABB_tree<internal::Triangle_aabb_traits<Aabb_primitive>>;
 
 // The model with what every stage asks of it: normals, areas, the diagonal
 // and closest surface points.
@@ -141,8 +141,18 @@ class Surface {
   std::optional<Closest> closest_within(const Vector& x, double radius,
                                         Hint* hint = nullptr) const {
     const Kernel::Point_3 query(x(0), x(1), x(2));
-    const auto hit = hint && *hint ? m_tree.closest_point_and_primitive(query, **hint)
-                                   : m_tree.closest_point_and_primitive(query);
+    // A start just beyond `radius` (on no face) prunes the search to the
+    // ball: an image that lands off the surface, as most do for a chance
+    // candidate, costs a few boxes instead of the search for its closest
+    // point.
+    const Aabb_tree::Point_and_primitive_id beyond(
+        Kernel::Point_3(x(0) + radius * (1 + 1e-9), x(1), x(2)), m_triangles.begin());
+    const Aabb_tree::Point_and_primitive_id start =
+        hint && *hint ? **hint : m_tree.best_hint(query);
+    const bool start_within = CGAL::squared_distance(start.first, query) <=
+                              CGAL::squared_distance(beyond.first, query);
+    const auto hit = m_tree.closest_point_and_primitive(query, start_within ? start : beyond);
+    if (hit.first == beyond.first) return std::nullopt;
     if (hint) *hint = hit;
     const Vector c(hit.first.x(), hit.first.y(), hit.first.z());
     const std::size_t f = m_face[std::size_t(hit.second - m_triangles.begin())];
@@ -1012,18 +1022,18 @@ void fill_support(const Surface& surface, Symmetry_relation& relation,
   relation.pairs = pairs_of(forward_passed, forward_images, surface.points, max_pairs);
 }
 
-// Whether an even sample of `domain` (every k-th vertex, about 4 x
-// `max_pairs` of them) already fits the relation with a residual half as
-// large again as `maximum_residual`: a chance candidate is then dropped
-// after a few thousand closest-point queries instead of one per vertex of
-// its patch (bunny00 Loop 1, 10 such candidates on 150k vertices: the
-// refinement stage 1.51 -> 1.29 s; bench/RESULTS.md). Two samples of one
-// patch give RMS residuals a few percent apart, so the margin leaves the
-// decision to the full support wherever it could go the other way.
+// Whether an even sample of `domain` (every k-th vertex, about `max_pairs`
+// of them, as many as the residual that decides is taken over) already fits
+// the relation with a residual half as large again as `maximum_residual`: a
+// chance candidate is then dropped after a few thousand closest-point
+// queries instead of one per vertex of its patch (bench/RESULTS.md, "The
+// final support of a chance candidate"). Two samples of one patch give RMS
+// residuals a few percent apart, so the margin leaves the decision to the
+// full support wherever it could go the other way.
 bool clearly_above_residual(const Surface& surface, const Symmetry_relation& relation,
                             const std::vector<std::size_t>& domain, double tolerance,
                             double cos_normal, std::size_t max_pairs, double maximum_residual) {
-  const std::size_t wanted = 4 * max_pairs;
+  const std::size_t wanted = max_pairs;
   if (wanted == 0 || domain.size() <= 2 * wanted) return false;
   std::vector<std::size_t> sample;
   for (std::size_t i = 0; i < domain.size(); i += domain.size() / wanted)

@@ -14,6 +14,7 @@ add_executable(car_tests
   test_render.cpp
   test_symmetry.cpp
   test_symmetry_detection.cpp
+  test_triangle_aabb_traits.cpp
   test_user_control.cpp
   test_fuzz_regressions.cpp
   test_progress.cpp
