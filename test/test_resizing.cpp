@@ -22,9 +22,12 @@
 #include "cgal_sample_data.h"
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <string>
+#include <thread>
 
 namespace CAR = CGAL::Content_aware_resizing_3;
 
@@ -670,6 +673,65 @@ TEST(Resizing, ASpaceBuiltBeforeTheRelationsGivesTheFreshResizersResult) {
     EXPECT_EQ(a.points, b.points);
     EXPECT_EQ(a.mesh.positions, b.mesh.positions);
   }
+
+  // the resizer factorised beside a detection that finds no relation is
+  // taken, and gives the fresh resizer's result; one that finds relations
+  // takes the space only; other options are rebuilt by set_options()
+  CAR::Resizing_options none = options;
+  none.symmetries.clear();
+  const CAR::Model_resizer fresh_none(turned, triangles, importance, none);
+  CAR::internal::Space_beside_detection factorised;
+  factorised.build(turned, triangles, importance, options);
+  factorised.factorise(turned, triangles, importance, options);
+  const CAR::Model_resizer early = factorised.resizer(turned, triangles, importance, none);
+  EXPECT_TRUE(factorised.taken());
+  EXPECT_TRUE(factorised.factorised_taken());
+  EXPECT_GT(early.timings().factor, 0);
+  EXPECT_EQ(early.resize({1.5, 1, 1}).points, fresh_none.resize({1.5, 1, 1}).points);
+  CAR::internal::Space_beside_detection found;
+  found.build(turned, triangles, importance, options);
+  found.factorise(turned, triangles, importance, options);
+  EXPECT_EQ(found.resizer(turned, triangles, importance, options).resize({1.5, 1, 1}).points,
+            fresh.resize({1.5, 1, 1}).points);
+  EXPECT_TRUE(found.taken());
+  EXPECT_FALSE(found.factorised_taken());
+  CAR::Resizing_options stiffer = none;
+  stiffer.contrast *= 2;
+  CAR::internal::Space_beside_detection refactorised;
+  refactorised.build(turned, triangles, importance, options);
+  refactorised.factorise(turned, triangles, importance, options);
+  EXPECT_EQ(refactorised.resizer(turned, triangles, importance, stiffer).resize({1.5, 1, 1}).points,
+            CAR::Model_resizer(turned, triangles, importance, stiffer).resize({1.5, 1, 1}).points);
+  EXPECT_TRUE(refactorised.factorised_taken());
+
+  // run(): the analysis first, then the space and the resizer beside a
+  // detection that lasts until the factorisation starts; for a model that
+  // looks mirror-symmetric, the analysis beside the detection and nothing built
+  bool analysed = false;
+  std::atomic<bool> factorising{false};
+  CAR::Resizing_options logged = none;
+  logged.log = [&](const std::string& line) {
+    if (line == "factorisation") factorising = true;
+  };
+  CAR::internal::Space_beside_detection scheduled;
+  scheduled.run(
+      turned, triangles, importance, logged, true, [&] { analysed = true; },
+      [&] {  // a minute at most, should the factorisation never start
+        const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(1);
+        while (!factorising && std::chrono::steady_clock::now() < give_up)
+          std::this_thread::yield();
+      });
+  EXPECT_TRUE(analysed);
+  EXPECT_EQ(scheduled.resizer(turned, triangles, importance, none).resize({1.5, 1, 1}).points,
+            fresh_none.resize({1.5, 1, 1}).points);
+  EXPECT_TRUE(scheduled.factorised_taken());
+  CAR::internal::Space_beside_detection mirrored_model;
+  bool detected = false;
+  mirrored_model.run(
+      scene.soup.points, triangles, importance, logged, true, [] {}, [&] { detected = true; });
+  EXPECT_TRUE(detected);
+  mirrored_model.resizer(scene.soup.points, triangles, importance, none);
+  EXPECT_FALSE(mirrored_model.taken());
 
   // a space built for another margin does not fit: built again, and said so
   CAR::internal::Space_beside_detection misfit;

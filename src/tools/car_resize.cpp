@@ -3,7 +3,6 @@
 //
 // car_resize: content-aware resizing of a model file. Exit 0 on success, 2 for
 // bad usage or input, 1 when no valid result could be made.
-#include <CGAL/Content_aware_resizing_3/internal/concurrently.h>
 #include <CGAL/Content_aware_resizing_3/internal/space_beside_detection.h>
 #include <CGAL/Content_aware_resizing_3/model_importance.h>
 #include <CGAL/Content_aware_resizing_3/model_io.h>
@@ -482,13 +481,12 @@ int run(const CAR::cli::Options& o) {
   // a cached analysis serves every target: vulnerability to any stretch
   const std::optional<CAR::Vec3> analysis_scale =
       o.have_scale && o.cache_dir.empty() ? std::optional<CAR::Vec3>(o.scale) : std::nullopt;
-  // The importance analysis and the symmetries, which do not depend on each
-  // other, run side by side: each has sequential parts that leave a core
-  // idle (bunny00 Loop 1, 302k faces, single runs: 3.5 -> 2.7 s). The
-  // analysis reports its progress; a detection still running when it is
-  // done then says so, and reports its own. A detection that outlasts the
-  // analysis has the space built beside it (bunny00 Loop 1: 6.69 -> 6.07 s
-  // in one hour, no change in a slower one; bench/RESULTS.md).
+  // The importance analysis and the symmetries do not depend on each other,
+  // and the space needs the relations only where they mirror it: the
+  // detection runs beside the space where a resizer may take it, else
+  // beside the analysis (Space_beside_detection::run(); bench/RESULTS.md).
+  // The analysis reports its progress; a detection still running when it
+  // is done then says so, and reports its own.
   CAR::Resizing_options options = o.resizing;
   options.log = log;
   CAR::internal::Space_beside_detection beside;
@@ -505,29 +503,27 @@ int run(const CAR::cli::Options& o) {
       log(analysing && o.detect_symmetry ? "analysing importance and detecting symmetry"
           : analysing                    ? "analysing importance"
                                          : "detecting symmetry");
-    std::atomic<bool> analysed{false};
+    std::atomic<bool> analysed{false}, detected{false};
     const CAR::Progress detection_progress = [&](const std::string& stage, double fraction) {
       if (analysed) progress(stage, fraction);
     };
     Model_relations relations;
     const auto start_analysis = Clock::now();
-    CAR::internal::concurrently(
+    beside.run(
+        soup.points, faces.triangles, importance.importance, options,
+        o.detect_symmetry && !o.analyze,
         [&] {
           importance = CAR::compute_model_importance(soup.points, faces.triangles, analysis_scale,
                                                      user, importance_options);
           analysed = true;
+          if (analysing && o.detect_symmetry && !detected) log("detecting symmetry");
         },
-        [&] {  // while the detection still runs
-          if (!o.detect_symmetry) return;
-          if (analysing) log("detecting symmetry");
-          if (!o.analyze)
-            beside.build(soup.points, faces.triangles, importance.importance, options);
-        },
-        [&] {
+        [&] {  // the user's relations too
           const auto start_symmetry = Clock::now();
           relations = model_relations(o, soup, faces.triangles, component, components,
                                       detection_progress);
           symmetry_seconds = seconds_since(start_symmetry);
+          detected = true;
         });
     analysis_seconds = seconds_since(start_analysis);
     CAR::weight_by_importance(relations.detected, importance.importance);
@@ -747,6 +743,7 @@ int run(const CAR::cli::Options& o) {
       .set("factor", preparation.factor)
       .set("init", init_seconds)
       .set("space_beside_detection", beside.taken())
+      .set("factorised_beside_detection", beside.factorised_taken())
       .set("solve", solve_seconds)
       .set("interpolate", interpolate_seconds)
       .set("write", write_seconds);

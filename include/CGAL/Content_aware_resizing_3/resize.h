@@ -8,7 +8,6 @@
 #ifndef CGAL_CONTENT_AWARE_RESIZING_3_RESIZE_H
 #define CGAL_CONTENT_AWARE_RESIZING_3_RESIZE_H
 
-#include <CGAL/Content_aware_resizing_3/internal/concurrently.h>
 #include <CGAL/Content_aware_resizing_3/internal/named_parameters.h>
 #include <CGAL/Content_aware_resizing_3/internal/space_beside_detection.h>
 #include <CGAL/Content_aware_resizing_3/model_importance.h>
@@ -103,12 +102,9 @@ class Resizer {
     };
     internal::Space_beside_detection beside;
     if (detect) {
-      // independent of each other, and each with sequential parts
       std::vector<Symmetry_relation> found;
-      internal::concurrently(
-          analyse,
-          [&] { beside.build(arrays.points, arrays.triangles, m_importance.importance, options); },
-          [&] { found = detect_symmetries(arrays.points, arrays.triangles); });
+      beside.run(arrays.points, arrays.triangles, m_importance.importance, options, true, analyse,
+                 [&] { found = detect_symmetries(arrays.points, arrays.triangles); });
       weight_by_importance(found, m_importance.importance);
       options.symmetries = std::move(found);
     } else {

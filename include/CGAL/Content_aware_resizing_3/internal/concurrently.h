@@ -8,7 +8,6 @@
 
 #include <tbb/task_group.h>
 
-#include <atomic>
 #include <exception>
 
 namespace CGAL {
@@ -39,27 +38,6 @@ void concurrently(First&& first, Second&& second) {
   group.wait();
   if (first_error) std::rethrow_exception(first_error);
   if (second_error) std::rethrow_exception(second_error);
-}
-
-/// `concurrently(first, second)`, and then, on the calling thread,
-/// `while_second_runs` if `second` has not ended (returned or thrown) by the
-/// time `first` has: work that waits for `first` and may overlap `second`
-template <class First, class While_second_runs, class Second>
-void concurrently(First&& first, While_second_runs&& while_second_runs, Second&& second) {
-  std::atomic<bool> second_ended{false};
-  struct End {
-    std::atomic<bool>& ended;
-    ~End() { ended = true; }
-  };
-  concurrently(
-      [&] {
-        first();
-        if (!second_ended) while_second_runs();
-      },
-      [&] {
-        const End end{second_ended};
-        second();
-      });
 }
 
 }  // namespace internal

@@ -7,9 +7,11 @@
 #ifndef CGAL_CONTENT_AWARE_RESIZING_3_INTERNAL_SPACE_BESIDE_DETECTION_H
 #define CGAL_CONTENT_AWARE_RESIZING_3_INTERNAL_SPACE_BESIDE_DETECTION_H
 
+#include <CGAL/Content_aware_resizing_3/internal/concurrently.h>
 #include <CGAL/Content_aware_resizing_3/model_resizer.h>
 
 #include <array>
+#include <atomic>
 #include <exception>
 #include <optional>
 #include <string>
@@ -24,8 +26,46 @@ namespace internal {
 /// they mirror the protective mesh about, which only a global reflection on
 /// a mid-plane of the box does: it is built for none while the detection
 /// runs, and a resizer takes it if the relations found mirror none either.
+/// If the detection still runs when the space is ready, the resizer for no
+/// relation is factorised too, and taken if the detection finds none.
 class Space_beside_detection {
  public:
+  /// Runs `analyse`, which fills `importance`, and `detect`, and with
+  /// `build_space` builds the space, and then the resizer, beside the
+  /// detection where a resizer may take them (see `build()`). Mesh_3 is
+  /// sequential, so such a model is analysed first, on every core, and the
+  /// space then built beside the detection, which takes the other core
+  /// (bunny00 Loop 1, end to end: 4.47 -> 4.03 s against the analysis beside
+  /// the detection and the space after the analysis; bench/RESULTS.md, "The
+  /// detection beside the space"). Otherwise the analysis runs beside the
+  /// detection (each has sequential parts) and the space waits for the
+  /// relations. `analyse` runs on the calling thread, `detect` on a TBB
+  /// worker or the calling thread; errors as `concurrently()` gives them.
+  template <class Analyse, class Detect>
+  void run(const std::vector<Vec3>& points,
+           const std::vector<std::array<std::size_t, 3>>& triangles,
+           const std::vector<double>& importance, const Resizing_options& options,
+           bool build_space, Analyse&& analyse, Detect&& detect) {
+    if (!build_space || Model_resizer::may_mirror(points, triangles, options)) {
+      concurrently(analyse, detect);
+      return;
+    }
+    analyse();
+    std::atomic<bool> detecting{true};
+    struct Ended {  // also by a throw
+      std::atomic<bool>& detecting;
+      ~Ended() { detecting = false; }
+    };
+    concurrently(
+        [&] {
+          build(points, triangles, importance, options);
+          if (detecting) factorise(points, triangles, importance, options);
+        },
+        [&] {
+          const Ended ended{detecting};
+          detect();
+        });
+  }
   /// builds the space for no mirror plane, unless the model looks
   /// mirror-symmetric (`Model_resizer::may_mirror()`); a failure leaves it
   /// unbuilt, for the resizer's own build to report
@@ -39,14 +79,41 @@ class Space_beside_detection {
     } catch (const std::exception&) {  // left to the resizer's own build
     }
   }
+  /// the resizer for no relation on the space `build()` made (if it made
+  /// one), factorised; a failure leaves it unbuilt
+  void factorise(const std::vector<Vec3>& points,
+                 const std::vector<std::array<std::size_t, 3>>& triangles,
+                 const std::vector<double>& importance, Resizing_options options) {
+    if (!m_space) return;
+    options.symmetries.clear();
+    try {
+      m_resizer.emplace(points, triangles, importance, options, std::vector<Region_target>{},
+                        *m_space);
+      m_resizer_importance = importance;
+    } catch (const std::exception&) {  // left to the resizer's own build
+      m_resizer.reset();
+    }
+  }
   /// the resizer for the model and importance given to `build()` and for
-  /// `options` (with the relations found): on the space if it was built and
-  /// `options` mirror no plane, else built anew (also if the space does not
-  /// fit, which `options.log` then says)
+  /// `options` (with the relations found): the one `factorise()` made if
+  /// there are no relations, no targets and the same importance (given
+  /// `options` through `set_options()`, which rebuilds what they change);
+  /// else on the space if it was built and `options` mirror no plane; else
+  /// built anew (also if the space does not fit, which `options.log` then
+  /// says)
   Model_resizer resizer(const std::vector<Vec3>& points,
                         const std::vector<std::array<std::size_t, 3>>& triangles,
                         const std::vector<double>& importance, const Resizing_options& options,
                         std::vector<Region_target> targets = {}) {
+    std::optional<Model_resizer> factorised = std::exchange(m_resizer, std::nullopt);
+    if (factorised && options.symmetries.empty() && targets.empty() &&
+        importance == m_resizer_importance) {
+      factorised->set_options(options);
+      m_taken = m_factorised_taken = true;
+      m_space.reset();
+      return std::move(*factorised);
+    }
+    factorised.reset();  // not held while another resizer builds
     std::optional<Prepared_space> space = std::exchange(m_space, std::nullopt);
     std::string misfit;
     if (space && Model_resizer::mirror_planes(points, triangles, options) ==
@@ -68,13 +135,17 @@ class Space_beside_detection {
   }
   /// whether `resizer()` took the space
   bool taken() const { return m_taken; }
+  /// whether `resizer()` took the resizer `factorise()` made
+  bool factorised_taken() const { return m_factorised_taken; }
   /// the stages of the build (`tetmesh`, `embed`, `transfer`)
   const Preparation_timings& timings() const { return m_timings; }
 
  private:
   std::optional<Prepared_space> m_space;
   Preparation_timings m_timings;
-  bool m_taken = false;
+  std::optional<Model_resizer> m_resizer;
+  std::vector<double> m_resizer_importance;
+  bool m_taken = false, m_factorised_taken = false;
 };
 
 }  // namespace internal
