@@ -16,6 +16,14 @@ namespace cli {
 
 namespace {
 constexpr char tunable[] = "glibc.malloc.hugetlb";
+// With huge pages, a block malloc maps and unmaps on its own is a fresh
+// huge page zeroed by the kernel each time (clear_page was 5.8% of a fresh
+// bunny00 Loop 1 run's samples, perf): blocks up to 32 MiB come from the
+// heap instead, and the heap is not trimmed, so that what a stage frees
+// serves the next (4.48 -> 4.32 s and 4.58 -> 4.31 s end to end,
+// alternating, 6 and 5 runs; bench/RESULTS.md). Set only where not set.
+constexpr const char* heap_tunables[] = {"glibc.malloc.mmap_threshold=33554432",
+                                         "glibc.malloc.trim_threshold=1073741824"};
 }  // namespace
 
 void restart_with_huge_pages(char** argv) {
@@ -32,7 +40,10 @@ void restart_with_huge_pages(char** argv) {
   const std::string self = std::filesystem::read_symlink("/proc/self/exe", error).string();
   // run as `ld.so PROGRAM`, the kernel's program is the loader, not this one
   if (error || self.find("/ld-linux") != std::string::npos) return;
-  const std::string value = (set.empty() ? "" : set + ":") + tunable + "=1";
+  std::string value = (set.empty() ? "" : set + ":") + tunable + "=1";
+  for (const std::string assignment : heap_tunables)
+    if (set.find(assignment.substr(0, assignment.find('=') + 1)) == std::string::npos)
+      value += ":" + assignment;
   if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
   execv(self.c_str(), argv);
   // not restarted: go on as started

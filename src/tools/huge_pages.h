@@ -12,7 +12,9 @@ namespace cli {
 
 /// Runs this program again, with the same arguments, under glibc's tunable
 /// `glibc.malloc.hugetlb=1`, which makes malloc ask the kernel for
-/// transparent huge pages; glibc reads its tunables only at start-up.
+/// transparent huge pages, with blocks up to 32 MiB from a heap that is not
+/// trimmed (unless those tunables are set); glibc reads its tunables only
+/// at start-up.
 /// A first touch of a 4 KiB page is what reading a cache and building the
 /// solver's factors mostly cost on the benchmark machine (bench/RESULTS.md,
 /// "Huge pages"). Returns, doing nothing, where that cannot help or has been
