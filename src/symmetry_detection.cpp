@@ -133,18 +133,21 @@ class Surface {
   /// refinement stage from 1.30-1.34 s to 1.08-1.26 s (three sessions;
   /// bench/RESULTS.md). The neighbours' closest points in a growing patch
   /// are worse starts than the tree's own (verification 0.20 -> 0.32 s).
-  /// Where two faces are equally close the hint's is kept, so a relation
-  /// may move slightly (the car, 2.0 long: one of ten, by 4e-5).
+  /// Where two faces are equally close, which one a search keeps (and so
+  /// whose normal is tested) depends on where it started, so a relation may
+  /// move slightly with the start (the car, 2.0 long: by up to 1e-4).
   using Hint = std::optional<Aabb_tree::Point_and_primitive_id>;
   /// the closest surface point to `x` if it lies within `radius`; `hint`,
-  /// if given, starts the search and is set to what it found
+  /// if given and within `radius`, starts the search, and is set to what it
+  /// found (left as it was if nothing lies within `radius`)
   std::optional<Closest> closest_within(const Vector& x, double radius,
                                         Hint* hint = nullptr) const {
     const Kernel::Point_3 query(x(0), x(1), x(2));
-    // A start just beyond `radius` (on no face) prunes the search to the
-    // ball: an image that lands off the surface, as most do for a chance
-    // candidate, costs a few boxes instead of the search for its closest
-    // point.
+    // A start just beyond `radius` (a point on no face, as a rule) prunes
+    // the search to the ball: an image that lands off the surface, as most
+    // do for a chance candidate, costs a few boxes instead of the search
+    // for its closest point. (Far from the origin, 1e-9 of the radius is
+    // below an ulp of x: the ball then misses a sliver of that width.)
     const Aabb_tree::Point_and_primitive_id beyond(
         Kernel::Point_3(x(0) + radius * (1 + 1e-9), x(1), x(2)), m_triangles.begin());
     const Aabb_tree::Point_and_primitive_id start =
@@ -156,7 +159,7 @@ class Surface {
     if (hint) *hint = hit;
     const Vector c(hit.first.x(), hit.first.y(), hit.first.z());
     const std::size_t f = m_face[std::size_t(hit.second - m_triangles.begin())];
-    if ((c - x).norm() > radius) return std::nullopt;
+    if (!((c - x).norm() <= radius)) return std::nullopt;  // also for a NaN image
     return Closest{c, vec(geometry.face_normals[f]), f};
   }
   /// barycentric weights of `x`, a point of face `f`
@@ -1027,16 +1030,17 @@ void fill_support(const Surface& surface, Symmetry_relation& relation,
 // the relation with a residual half as large again as `maximum_residual`: a
 // chance candidate is then dropped after a few thousand closest-point
 // queries instead of one per vertex of its patch (bench/RESULTS.md, "The
-// final support of a chance candidate"). Two samples of one patch give RMS
-// residuals a few percent apart, so the margin leaves the decision to the
-// full support wherever it could go the other way.
+// final support of a chance candidate", "Closest points in the detection").
+// Samples of 8000 vertices of one patch gave RMS residuals a few percent
+// apart (of 2000, the one bunny candidate checked both ways: 2.42e-3 on
+// either), so the margin leaves the decision to the full support wherever
+// it could go the other way.
 bool clearly_above_residual(const Surface& surface, const Symmetry_relation& relation,
                             const std::vector<std::size_t>& domain, double tolerance,
                             double cos_normal, std::size_t max_pairs, double maximum_residual) {
-  const std::size_t wanted = max_pairs;
-  if (wanted == 0 || domain.size() <= 2 * wanted) return false;
+  if (max_pairs == 0 || domain.size() <= 2 * max_pairs) return false;
   std::vector<std::size_t> sample;
-  for (std::size_t i = 0; i < domain.size(); i += domain.size() / wanted)
+  for (std::size_t i = 0; i < domain.size(); i += domain.size() / max_pairs)
     sample.push_back(domain[i]);
   std::vector<std::size_t> passed;
   std::vector<Vector> images;

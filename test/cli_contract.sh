@@ -167,7 +167,8 @@ check "inputs unchanged" cmp -s tv.off tv_copy.off
 "$CAR_RESIZE" tv.off -o timed.off --scale 1.5 1 1 --tets 8000 --timings timings.json --quiet
 check "--timings runs" test $? -eq 0
 for key in '"faces"' '"tets": [1-9]' '"retries"' '"saliency"' '"symmetry"' '"tetmesh"' \
-           '"factor"' '"init": [0-9]' '"space_beside_detection": false' '"factorised_beside_detection": false' '"solve"' '"interpolate"' \
+           '"factor"' '"init": [0-9]' '"space_beside_detection": false' \
+           '"factorised_beside_detection": false' '"solve"' '"interpolate"' \
            '"write"' '"total"' '"peak_memory_mb": [1-9]'; do
   check "timings have $key" grep -q "$key" timings.json
 done

@@ -16,6 +16,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <Eigen/Geometry>
 
@@ -702,33 +703,67 @@ TEST(Resizing, ASpaceBuiltBeforeTheRelationsGivesTheFreshResizersResult) {
   refactorised.factorise(turned, triangles, importance, options);
   EXPECT_EQ(refactorised.resizer(turned, triangles, importance, stiffer).resize({1.5, 1, 1}).points,
             CAR::Model_resizer(turned, triangles, importance, stiffer).resize({1.5, 1, 1}).points);
-  EXPECT_TRUE(refactorised.factorised_taken());
+  EXPECT_TRUE(refactorised.taken());
+  EXPECT_FALSE(refactorised.factorised_taken());
+  // another importance, or region targets: the space only
+  std::vector<double> other_importance = importance;
+  other_importance[0] = 1 - other_importance[0];
+  std::vector<CAR::Region_target> targets(1);
+  targets[0].points = {0};
+  for (const bool by_importance : {true, false}) {
+    CAR::internal::Space_beside_detection unfit;
+    unfit.build(turned, triangles, importance, options);
+    unfit.factorise(turned, triangles, importance, options);
+    if (by_importance)
+      unfit.resizer(turned, triangles, other_importance, none);
+    else
+      unfit.resizer(turned, triangles, importance, none, targets);
+    EXPECT_FALSE(unfit.factorised_taken()) << (by_importance ? "importance" : "targets");
+  }
 
   // run(): the analysis first, then the space and the resizer beside a
-  // detection that lasts until the factorisation starts; for a model that
-  // looks mirror-symmetric, the analysis beside the detection and nothing built
-  bool analysed = false;
+  // detection that lasts until the factorisation starts; the space reads the
+  // importance the analysis filled
   std::atomic<bool> factorising{false};
   CAR::Resizing_options logged = none;
   logged.log = [&](const std::string& line) {
     if (line == "factorisation") factorising = true;
   };
+  ASSERT_TRUE(CAR::internal::Space_beside_detection::worth_building(turned, triangles, logged));
+  std::vector<double> analysed;
   CAR::internal::Space_beside_detection scheduled;
   scheduled.run(
-      turned, triangles, importance, logged, true, [&] { analysed = true; },
+      turned, triangles, analysed, logged, true, true, [&] { analysed = importance; },
       [&] {  // a minute at most, should the factorisation never start
         const auto give_up = std::chrono::steady_clock::now() + std::chrono::minutes(1);
         while (!factorising && std::chrono::steady_clock::now() < give_up)
           std::this_thread::yield();
       });
-  EXPECT_TRUE(analysed);
-  EXPECT_EQ(scheduled.resizer(turned, triangles, importance, none).resize({1.5, 1, 1}).points,
+  EXPECT_EQ(scheduled.resizer(turned, triangles, analysed, none).resize({1.5, 1, 1}).points,
             fresh_none.resize({1.5, 1, 1}).points);
   EXPECT_TRUE(scheduled.factorised_taken());
+  // on one thread the detection runs after the space: nothing to factorise beside
+  {
+    const tbb::global_control one_thread(tbb::global_control::max_allowed_parallelism, 1);
+    factorising = false;
+    bool factorised_before = true;
+    CAR::internal::Space_beside_detection sequential;
+    sequential.run(
+        turned, triangles, importance, logged, true, true, [] {},
+        [&] { factorised_before = factorising; });
+    EXPECT_FALSE(factorised_before);
+    sequential.resizer(turned, triangles, importance, none);
+    EXPECT_TRUE(sequential.taken());
+    EXPECT_FALSE(sequential.factorised_taken());
+  }
+  // a model that looks mirror-symmetric: the analysis beside the detection, nothing built
+  EXPECT_FALSE(
+      CAR::internal::Space_beside_detection::worth_building(scene.soup.points, triangles, logged));
   CAR::internal::Space_beside_detection mirrored_model;
   bool detected = false;
   mirrored_model.run(
-      scene.soup.points, triangles, importance, logged, true, [] {}, [&] { detected = true; });
+      scene.soup.points, triangles, importance, logged, false, true, [] {},
+      [&] { detected = true; });
   EXPECT_TRUE(detected);
   mirrored_model.resizer(scene.soup.points, triangles, importance, none);
   EXPECT_FALSE(mirrored_model.taken());

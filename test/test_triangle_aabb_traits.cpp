@@ -6,6 +6,7 @@
 #include <CGAL/Content_aware_resizing_3/internal/triangle_aabb_traits.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -28,8 +29,11 @@ K::Point_3 random_point(std::mt19937& rng, double spread) {
 TEST(ClosestOnTriangle, IsCgalsProjection) {
   std::mt19937 rng(7);
   for (int trial = 0; trial < 20000; ++trial) {
-    const K::Triangle_3 t(random_point(rng, 1), random_point(rng, 1),
-                          trial % 4 == 0 ? random_point(rng, 1e-3) : random_point(rng, 1));
+    // every fourth a needle: its third corner within 1e-3 of the first
+    const K::Point_3 a = random_point(rng, 1);
+    const K::Triangle_3 t(a, random_point(rng, 1),
+                          trial % 4 == 0 ? a + (random_point(rng, 1e-3) - CGAL::ORIGIN)
+                                         : random_point(rng, 1));
     if (t.is_degenerate()) continue;
     const K::Point_3 p = random_point(rng, 3);
     const K::Point_3 expected = K().construct_projected_point_3_object()(t, p);

@@ -499,10 +499,18 @@ int run(const CAR::cli::Options& o) {
     symmetries = cached->symmetries;
   } else {
     const bool analysing = o.importance.source != CAR::Importance_source::user;
-    if (analysing || o.detect_symmetry)
-      log(analysing && o.detect_symmetry ? "analysing importance and detecting symmetry"
-          : analysing                    ? "analysing importance"
-                                         : "detecting symmetry");
+    const bool space_beside =
+        o.detect_symmetry && !o.analyze &&
+        CAR::internal::Space_beside_detection::worth_building(soup.points, faces.triangles,
+                                                              options);
+    // the relations given, or region targets, would leave it untaken
+    const bool factorise_beside = o.reflections.empty() && o.rigid_pairs.empty() &&
+                                  step_targets(o, 0, target_regions).empty();
+    if (analysing)  // a detection after the analysis says so when it starts
+      log(o.detect_symmetry && !space_beside ? "analysing importance and detecting symmetry"
+                                             : "analysing importance");
+    else if (o.detect_symmetry)
+      log("detecting symmetry");
     std::atomic<bool> analysed{false}, detected{false};
     const CAR::Progress detection_progress = [&](const std::string& stage, double fraction) {
       if (analysed) progress(stage, fraction);
@@ -510,8 +518,8 @@ int run(const CAR::cli::Options& o) {
     Model_relations relations;
     const auto start_analysis = Clock::now();
     beside.run(
-        soup.points, faces.triangles, importance.importance, options,
-        o.detect_symmetry && !o.analyze,
+        soup.points, faces.triangles, importance.importance, options, space_beside,
+        factorise_beside,
         [&] {
           importance = CAR::compute_model_importance(soup.points, faces.triangles, analysis_scale,
                                                      user, importance_options);

@@ -21,9 +21,18 @@ constexpr char tunable[] = "glibc.malloc.hugetlb";
 // bunny00 Loop 1 run's samples, perf): blocks up to 32 MiB come from the
 // heap instead, and the heap is not trimmed, so that what a stage frees
 // serves the next (4.48 -> 4.32 s and 4.58 -> 4.31 s end to end,
-// alternating, 6 and 5 runs; bench/RESULTS.md). Set only where not set.
-constexpr const char* heap_tunables[] = {"glibc.malloc.mmap_threshold=33554432",
-                                         "glibc.malloc.trim_threshold=1073741824"};
+// alternating, 6 and 5 runs; bench/RESULTS.md). The process then keeps
+// what it freed until it exits, in each thread's arena (measured on 2
+// cores: peak memory within its spread). Each is set only where neither it
+// nor its MALLOC_ variable is.
+struct Heap_tunable {
+  const char* tunable;
+  const char* variable;
+  const char* value;
+};
+constexpr Heap_tunable heap_tunables[] = {
+    {"glibc.malloc.mmap_threshold", "MALLOC_MMAP_THRESHOLD_", "33554432"},
+    {"glibc.malloc.trim_threshold", "MALLOC_TRIM_THRESHOLD_", "1073741824"}};
 }  // namespace
 
 void restart_with_huge_pages(char** argv) {
@@ -41,9 +50,9 @@ void restart_with_huge_pages(char** argv) {
   // run as `ld.so PROGRAM`, the kernel's program is the loader, not this one
   if (error || self.find("/ld-linux") != std::string::npos) return;
   std::string value = (set.empty() ? "" : set + ":") + tunable + "=1";
-  for (const std::string assignment : heap_tunables)
-    if (set.find(assignment.substr(0, assignment.find('=') + 1)) == std::string::npos)
-      value += ":" + assignment;
+  for (const Heap_tunable& heap : heap_tunables)
+    if (set.find(heap.tunable) == std::string::npos && !std::getenv(heap.variable))
+      value += std::string(":") + heap.tunable + "=" + heap.value;
   if (setenv("GLIBC_TUNABLES", value.c_str(), 1) != 0) return;
   execv(self.c_str(), argv);
   // not restarted: go on as started

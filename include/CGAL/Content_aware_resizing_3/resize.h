@@ -103,8 +103,11 @@ class Resizer {
     internal::Space_beside_detection beside;
     if (detect) {
       std::vector<Symmetry_relation> found;
-      beside.run(arrays.points, arrays.triangles, m_importance.importance, options, true, analyse,
-                 [&] { found = detect_symmetries(arrays.points, arrays.triangles); });
+      beside.run(
+          arrays.points, arrays.triangles, m_importance.importance, options,
+          internal::Space_beside_detection::worth_building(arrays.points, arrays.triangles, options),
+          /*factorise_too=*/true, analyse,
+          [&] { found = detect_symmetries(arrays.points, arrays.triangles); });
       weight_by_importance(found, m_importance.importance);
       options.symmetries = std::move(found);
     } else {

@@ -1,8 +1,8 @@
 // Copyright (c) 2026 The Content_aware_resizing_3 authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The protective mesh, the embedding and the transfer built while the
-// symmetry detection still runs.
+// The protective mesh, the embedding, the transfer and the first
+// factorisation built while the symmetry detection still runs.
 
 #ifndef CGAL_CONTENT_AWARE_RESIZING_3_INTERNAL_SPACE_BESIDE_DETECTION_H
 #define CGAL_CONTENT_AWARE_RESIZING_3_INTERNAL_SPACE_BESIDE_DETECTION_H
@@ -30,57 +30,70 @@ namespace internal {
 /// relation is factorised too, and taken if the detection finds none.
 class Space_beside_detection {
  public:
-  /// Runs `analyse`, which fills `importance`, and `detect`, and with
-  /// `build_space` builds the space, and then the resizer, beside the
-  /// detection where a resizer may take them (see `build()`). Mesh_3 is
-  /// sequential, so such a model is analysed first, on every core, and the
-  /// space then built beside the detection, which takes the other core
-  /// (bunny00 Loop 1, end to end: 4.47 -> 4.03 s against the analysis beside
-  /// the detection and the space after the analysis; bench/RESULTS.md, "The
-  /// detection beside the space"). Otherwise the analysis runs beside the
-  /// detection (each has sequential parts) and the space waits for the
-  /// relations. `analyse` runs on the calling thread, `detect` on a TBB
-  /// worker or the calling thread; errors as `concurrently()` gives them.
+  /// whether the space is worth building beside the detection: the model
+  /// does not look mirror-symmetric (`Model_resizer::may_mirror()`; false
+  /// for options or a model it refuses, which the resizer then reports)
+  static bool worth_building(const std::vector<Vec3>& points,
+                             const std::vector<std::array<std::size_t, 3>>& triangles,
+                             const Resizing_options& options) {
+    try {
+      return !Model_resizer::may_mirror(points, triangles, options);
+    } catch (const Input_error&) {
+      return false;
+    }
+  }
+
+  /// Runs `analyse`, which fills `importance` (the caller's vector, read
+  /// after `analyse` returns), and `detect`. With `build_space` (from
+  /// `worth_building()`) the model is analysed first, on every core, and
+  /// the space is then built beside the detection, which takes the other
+  /// core while Mesh_3 runs sequentially (bunny00 Loop 1, end to end: 4.47
+  /// -> 4.03 s against the analysis beside the detection and the space
+  /// after it; bench/RESULTS.md, "The detection beside the space"); with
+  /// `factorise_too`, the resizer for no relation is then factorised if the
+  /// detection still runs (pass false where `resizer()` could not take it:
+  /// relations given, or region targets). Otherwise the analysis runs
+  /// beside the detection (each has sequential parts) and the space waits
+  /// for the relations. `analyse` runs on the calling thread, `detect` on a
+  /// TBB worker or, with one thread, after the builds; errors as
+  /// `concurrently()` gives them.
   template <class Analyse, class Detect>
   void run(const std::vector<Vec3>& points,
            const std::vector<std::array<std::size_t, 3>>& triangles,
            const std::vector<double>& importance, const Resizing_options& options,
-           bool build_space, Analyse&& analyse, Detect&& detect) {
-    if (!build_space || Model_resizer::may_mirror(points, triangles, options)) {
+           bool build_space, bool factorise_too, Analyse&& analyse, Detect&& detect) {
+    if (!build_space) {
       concurrently(analyse, detect);
       return;
     }
     analyse();
-    std::atomic<bool> detecting{true};
-    struct Ended {  // also by a throw
-      std::atomic<bool>& detecting;
-      ~Ended() { detecting = false; }
+    // "still runs": started, on a worker, and not ended (returned or thrown)
+    std::atomic<bool> started{false}, ended{false};
+    struct End {
+      std::atomic<bool>& ended;
+      ~End() { ended = true; }
     };
     concurrently(
         [&] {
-          build(points, triangles, importance, options);
-          if (detecting) factorise(points, triangles, importance, options);
+          prepare(points, triangles, importance, options);
+          if (factorise_too && started && !ended) factorise(points, triangles, importance, options);
         },
         [&] {
-          const Ended ended{detecting};
+          started = true;
+          const End end{ended};
           detect();
         });
   }
-  /// builds the space for no mirror plane, unless the model looks
-  /// mirror-symmetric (`Model_resizer::may_mirror()`); a failure leaves it
-  /// unbuilt, for the resizer's own build to report
+  /// builds the space for no mirror plane, if `worth_building()`; a failure
+  /// leaves it unbuilt, for the resizer's own build to report
   void build(const std::vector<Vec3>& points,
              const std::vector<std::array<std::size_t, 3>>& triangles,
-             const std::vector<double>& importance, Resizing_options options) {
-    options.symmetries.clear();
-    try {
-      if (!Model_resizer::may_mirror(points, triangles, options))
-        m_space = Model_resizer::prepare_space(points, triangles, importance, options, &m_timings);
-    } catch (const std::exception&) {  // left to the resizer's own build
-    }
+             const std::vector<double>& importance, const Resizing_options& options) {
+    if (worth_building(points, triangles, options)) prepare(points, triangles, importance, options);
   }
   /// the resizer for no relation on the space `build()` made (if it made
-  /// one), factorised; a failure leaves it unbuilt
+  /// one, which it keeps for `resizer()`: a copy of its mesh and embedding),
+  /// factorised; a failure leaves it unbuilt
   void factorise(const std::vector<Vec3>& points,
                  const std::vector<std::array<std::size_t, 3>>& triangles,
                  const std::vector<double>& importance, Resizing_options options) {
@@ -106,10 +119,12 @@ class Space_beside_detection {
                         const std::vector<double>& importance, const Resizing_options& options,
                         std::vector<Region_target> targets = {}) {
     std::optional<Model_resizer> factorised = std::exchange(m_resizer, std::nullopt);
+    const std::vector<double> factorised_importance = std::exchange(m_resizer_importance, {});
     if (factorised && options.symmetries.empty() && targets.empty() &&
-        importance == m_resizer_importance) {
-      factorised->set_options(options);
-      m_taken = m_factorised_taken = true;
+        importance == factorised_importance) {
+      const Update_cost cost = factorised->set_options(options);
+      m_taken = cost != Update_cost::rebuild;
+      m_factorised_taken = cost == Update_cost::re_solve;
       m_space.reset();
       return std::move(*factorised);
     }
@@ -135,12 +150,23 @@ class Space_beside_detection {
   }
   /// whether `resizer()` took the space
   bool taken() const { return m_taken; }
-  /// whether `resizer()` took the resizer `factorise()` made
+  /// whether `resizer()` took the factorisation `factorise()` made
   bool factorised_taken() const { return m_factorised_taken; }
   /// the stages of the build (`tetmesh`, `embed`, `transfer`)
   const Preparation_timings& timings() const { return m_timings; }
 
  private:
+  // the space for no mirror plane; a failure leaves it unbuilt
+  void prepare(const std::vector<Vec3>& points,
+               const std::vector<std::array<std::size_t, 3>>& triangles,
+               const std::vector<double>& importance, Resizing_options options) {
+    options.symmetries.clear();
+    try {
+      m_space = Model_resizer::prepare_space(points, triangles, importance, options, &m_timings);
+    } catch (const std::exception&) {  // left to the resizer's own build
+    }
+  }
+
   std::optional<Prepared_space> m_space;
   Preparation_timings m_timings;
   std::optional<Model_resizer> m_resizer;

@@ -10,6 +10,9 @@
 #include <CGAL/Bbox_3.h>
 #include <CGAL/Simple_cartesian.h>
 
+#include <type_traits>
+#include <utility>
+
 namespace CGAL {
 namespace Content_aware_resizing_3 {
 namespace internal {
@@ -48,8 +51,13 @@ inline Double_kernel::Point_3 closest_on_triangle(const Double_kernel::Point_3& 
 /// Construct_projected_point_3 and the sphere-box test took 73% of the
 /// symmetry detection's time on bunny00 Loop 1 (perf; bench/RESULTS.md,
 /// "Closest points in the detection").
+/// For closest-point queries only; `Primitive` holds its triangle
+/// (`datum()` without shared data).
 template <class Primitive>
 struct Triangle_aabb_traits : CGAL::AABB_traits<Double_kernel, Primitive> {
+  static_assert(std::is_same_v<std::decay_t<decltype(std::declval<const Primitive&>().datum())>,
+                               Double_kernel::Triangle_3>,
+                "a primitive whose datum() is a triangle in doubles");
   struct Closest_point {
     Double_kernel::Point_3 operator()(const Double_kernel::Point_3& p, const Primitive& primitive,
                                       const Double_kernel::Point_3& bound) const {
