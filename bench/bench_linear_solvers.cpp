@@ -4,8 +4,9 @@
 // The linear solver back ends side by side on one protective mesh of the
 // barbell (Mesh_3 output varies between processes, so every back end gets
 // the same mesh): factorisation, a new target with the precomputed first
-// step, and 3 iterations x 2 progressive steps, with PCG cold and warm,
-// printed as a Markdown table for bench/RESULTS.md.
+// step, and 3 iterations x 2 progressive steps, with PCG cold and warm and
+// CHOLMOD also given the vertex order an earlier solver made (as a retry
+// is), printed as a Markdown table for bench/RESULTS.md.
 //   bench_linear_solvers [TETS] [RUNS]
 #include <CGAL/Content_aware_resizing_3/model_resizer.h>
 #include <CGAL/Content_aware_resizing_3/scene_generator.h>
@@ -13,8 +14,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "median.h"
 
@@ -68,57 +71,76 @@ int main(int argc, char** argv) {
   const CAR::Protective_mesh& mesh = resizer.protective_mesh();
   const double diagonal = mesh.box.diagonal();
   const CAR::Vec3 scale{1.5, 1, 1};
-  auto make_solver = [&](CAR::Linear_solver linear_solver, int iterations, int steps, bool warm) {
+  // `order`: the vertex order of an earlier solver, which a later solver on
+  // the mesh (a retry) is given
+  auto make_solver = [&](CAR::Linear_solver linear_solver, int iterations, int steps, bool warm,
+                         const std::vector<std::int32_t>& order = {}) {
     CAR::Solver_options s = options.solver;
     s.linear_solver = linear_solver;
     s.iterations = iterations;
     s.steps = steps;
     s.pcg_warm_start = warm;
-    return CAR::Resizing_solver(mesh, resizer.mesh_importance(), options.contrast, {}, s);
+    return CAR::Resizing_solver(mesh, resizer.mesh_importance(), options.contrast, {}, s, {}, "",
+                                order);
   };
   std::printf(
       "protective mesh: %zu tets, %zu vertices; target %g %g %g; medians of %d runs; "
       "differences from CHOLMOD in fractions of the box diagonal\n\n",
       mesh.tets.size(), mesh.points.size(), scale[0], scale[1], scale[2], runs);
   std::printf(
-      "| back end | factor s | setup s | setup PCG its | new target, 1 it: ms | diff | "
-      "3 it x 2 steps: ms | PCG its | diff |\n|---|---|---|---|---|---|---|---|---|\n");
+      "| back end | factor s | factor MB | setup s | setup PCG its | new target, 1 it: ms | diff | "
+      "3 it x 2 steps: ms | PCG its | diff |\n|---|---|---|---|---|---|---|---|---|---|\n");
 
   std::vector<CAR::Vec3> reference_one, reference_many;  // CHOLMOD's
+  // CHOLMOD's vertex order, made by the first CHOLMOD solver
+  const std::vector<std::int32_t> cholmod_order =
+      CAR::default_linear_solver() == CAR::Linear_solver::cholmod
+          ? make_solver(CAR::Linear_solver::cholmod, 1, 1, true).vertex_order()
+          : std::vector<std::int32_t>{};
   const struct {
     CAR::Linear_solver solver;
     const char* name;
-  } back_ends[] = {{CAR::Linear_solver::cholmod, "CHOLMOD"},
-                   {CAR::Linear_solver::simplicial_ldlt, "SimplicialLDLT"},
-                   {CAR::Linear_solver::pcg, "PCG + IC"}};
+    bool order_given;
+  } back_ends[] = {{CAR::Linear_solver::cholmod, "CHOLMOD", false},
+                   {CAR::Linear_solver::cholmod, "CHOLMOD, vertex order given", true},
+                   {CAR::Linear_solver::simplicial_ldlt, "SimplicialLDLT", false},
+                   {CAR::Linear_solver::pcg, "PCG + IC", false}};
   for (const auto& back_end : back_ends) {
     if (back_end.solver == CAR::Linear_solver::cholmod &&
         CAR::default_linear_solver() != CAR::Linear_solver::cholmod) {
-      std::printf("| %s | not in this build | | | | | | | |\n", back_end.name);
+      std::printf("| %s | not in this build | | | | | | | | |\n", back_end.name);
       continue;
     }
+    const std::vector<std::int32_t> order =
+        back_end.order_given ? cholmod_order : std::vector<std::int32_t>{};
     // setup: the three matrices, their factorisations and the precomputed
     // first step (what a new solver costs once the mesh exists)
     std::vector<double> factor, setup;
-    std::size_t setup_iterations = 0;
+    std::size_t setup_iterations = 0, factor_bytes = 0;
     for (int k = 0; k < runs; ++k) {
       const auto t0 = std::chrono::steady_clock::now();
-      const CAR::Resizing_solver solver = make_solver(back_end.solver, 1, 1, true);
+      const CAR::Resizing_solver solver = make_solver(back_end.solver, 1, 1, true, order);
       setup.push_back(seconds_since(t0));
       factor.push_back(solver.factor_seconds());
       setup_iterations = solver.precompute_iterations();
+      factor_bytes = solver.factorisations().size();
     }
-    const Timed_solve one = time_solves(make_solver(back_end.solver, 1, 1, true), scale, runs);
+    const Timed_solve one =
+        time_solves(make_solver(back_end.solver, 1, 1, true, order), scale, runs);
     if (reference_one.empty()) reference_one = one.result.positions;
     const bool pcg = back_end.solver == CAR::Linear_solver::pcg;
     for (const bool warm : pcg ? std::vector<bool>{false, true} : std::vector<bool>{true}) {
-      const Timed_solve many = time_solves(make_solver(back_end.solver, 3, 2, warm), scale, runs);
+      const Timed_solve many =
+          time_solves(make_solver(back_end.solver, 3, 2, warm, order), scale, runs);
       if (reference_many.empty()) reference_many = many.result.positions;
       const std::string name = std::string(back_end.name) + (!pcg   ? ""
                                                              : warm ? ", warm"
                                                                     : ", cold");
-      std::printf("| %s | %.3f | %.3f | %zu | %.3f | %.1e | %.1f | %zu | %.1e |\n", name.c_str(),
-                  median(factor), median(setup), setup_iterations, one.median_ms,
+      const std::string megabytes =
+          factor_bytes ? std::to_string(int(std::lround(factor_bytes / 1e6))) : "-";
+      std::printf("| %s | %.3f | %s | %.3f | %zu | %.3f | %.1e | %.1f | %zu | %.1e |\n",
+                  name.c_str(), median(factor), megabytes.c_str(), median(setup),
+                  setup_iterations, one.median_ms,
                   max_difference(one.result.positions, reference_one) / diagonal, many.median_ms,
                   many.result.linear_iterations,
                   max_difference(many.result.positions, reference_many) / diagonal);

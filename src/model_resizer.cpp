@@ -472,6 +472,9 @@ struct Model_resizer::Impl {
     retry_solvers.clear();
     kept_factorisations.clear();
   }
+  // The mesh vertices' fill-reducing order, made by the first solver that
+  // factorised and given to the others (`Resizing_solver::vertex_order()`)
+  mutable std::vector<std::int32_t> vertex_order;
   // The factorisations of a prepared space (`Prepared_space::factorisations`),
   // by attempt, each moved into the solver that takes it
   mutable std::vector<std::string> kept_factorisations;
@@ -628,8 +631,10 @@ struct Model_resizer::Impl {
     std::string kept;
     if (std::size_t(attempt) < kept_factorisations.size())
       kept = std::exchange(kept_factorisations[std::size_t(attempt)], {});
-    auto solver = std::make_unique<Resizing_solver>(mesh, mesh_importance, contrast,
-                                                    region_constraints, s, symmetry_constraints, kept);
+    auto solver = std::make_unique<Resizing_solver>(
+        mesh, mesh_importance, contrast, region_constraints, s, symmetry_constraints, kept,
+        vertex_order);
+    if (vertex_order.empty()) vertex_order = solver->vertex_order();
     if (!kept.empty())
       log(solver->factorisations_taken() == 3
               ? "the prepared space's factorisations taken"

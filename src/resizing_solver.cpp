@@ -22,6 +22,7 @@
 #include <CGAL/Content_aware_resizing_3/resizing_solver.h>
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
 
 #include <Eigen/Dense>
 
@@ -34,6 +35,7 @@
 #include <cstdint>
 #include <cstring>
 #include <map>
+#include <mutex>
 
 namespace CGAL {
 namespace Content_aware_resizing_3 {
@@ -239,6 +241,8 @@ struct Resizing_solver::Impl {
   }
   double factor_seconds = 0;
   int factorisations_taken = 0;
+  // the mesh vertices' fill-reducing order (`Resizing_solver::vertex_order()`)
+  std::vector<std::int32_t> vertex_order;
   std::size_t precompute_iterations = 0;
 
   // per relation and pair, a value for the row of each axis
@@ -277,6 +281,18 @@ struct Resizing_solver::Impl {
     std::unique_ptr<internal::Sparse_spd_solver> solver;
     std::uint64_t matrix_hash = 0;             // of the matrix `solver` factorised
 
+    /// `vertex_order` (of the mesh vertices, or empty) as an order of the
+    /// free unknowns, with the affine parts last
+    std::vector<std::int32_t> free_order(const std::vector<std::int32_t>& vertex_order) const {
+      if (vertex_order.empty()) return {};
+      std::vector<std::int32_t> order;
+      order.reserve(free_unknowns.size());
+      for (std::int32_t v : vertex_order)
+        if (free_index[std::size_t(v)] >= 0) order.push_back(std::int32_t(free_index[std::size_t(v)]));
+      for (std::size_t u = vertex_order.size(); u < unknowns; ++u)
+        order.push_back(std::int32_t(free_index[u]));
+      return order;
+    }
     /// the entries of `full` (one per unknown) at the free ones
     Eigen::VectorXd free_part(const Eigen::VectorXd& full) const {
       Eigen::VectorXd part(Eigen::Index(free_unknowns.size()));
@@ -392,6 +408,8 @@ struct Resizing_solver::Impl {
   void build(const std::vector<double>& importance, double contrast,
              const std::vector<Symmetry_constraint>& symmetry_input,
              const std::string& kept_factorisations);
+  /// each coordinate's system from the shared matrix and the symmetry rows
+  void assemble_axis_systems(const Sparse& shared, std::array<Sparse, 3>& matrices);
   Eigen::VectorXd content_rhs(int c, const std::vector<Eigen::Matrix3d>& targets) const;
   /// returns the conjugate-gradient iterations it took
   std::size_t global_step(const Vec3& scale, const std::vector<Region_motion>& motions,
@@ -448,8 +466,49 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
     shared += extra;
   }
 
-  prepare_symmetries(symmetry_input);
+  // The three systems are the shared matrix (and the symmetries' rows) at
+  // their free unknowns: one order of the mesh vertices serves them all, and
+  // the other solvers of this mesh. On bunny00 Loop 1's 47.5k tets METIS's
+  // filled the factors with 1.6M entries against AMD's 2.4M, in 0.4 of the
+  // operations; ordering takes about as long as assembling the systems, so
+  // it is made beside that unless factorisations are kept (then it is made
+  // only for one not taken).
+  auto order_vertices = [&] {
+    if (vertex_order.empty()) vertex_order = internal::fill_reducing_order(shared);
+  };
+  const bool ordered_by_cholmod = options.linear_solver == Linear_solver::cholmod;
   std::array<Sparse, 3> matrices;
+  auto assemble = [&] {
+    prepare_symmetries(symmetry_input);
+    assemble_axis_systems(shared, matrices);
+  };
+  if (ordered_by_cholmod && kept_factorisations.empty()) tbb::parallel_invoke(order_vertices, assemble);
+  else assemble();
+  const auto tf = std::chrono::steady_clock::now();
+  const std::array<Kept_factorisation, 3> kept = read_factorisations(kept_factorisations);
+  std::array<int, 3> taken{};
+  std::once_flag ordered;
+  for_each_axis([&](int c) {
+    Axis_system& s = axis[c];
+    s.matrix_hash = matrix_hash(matrices[c]);
+    const bool adopted = !kept[c].factor.empty() && kept[c].matrix_hash == s.matrix_hash &&
+                         s.solver->adopt(matrices[c], kept[c].factor);
+    if (adopted) {
+      ++taken[c];
+      return;
+    }
+    if (ordered_by_cholmod) std::call_once(ordered, order_vertices);
+    s.solver->compute(matrices[c], s.free_order(vertex_order));
+  });
+  factor_seconds += seconds_since(tf);
+  factorisations_taken = taken[0] + taken[1] + taken[2];
+  precompute_box_scale_response();
+  if (options.energy == Energy::similarity) precompute_first_step();
+}
+
+void Resizing_solver::Impl::assemble_axis_systems(const Sparse& shared,
+                                                  std::array<Sparse, 3>& matrices) {
+  const std::size_t n = mesh.points.size();
   for_each_axis([&](int c) {
     Axis_system& s = axis[c];
     s.unknowns = n;
@@ -486,21 +545,6 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
     s.free_fixed.setFromTriplets(free_fixed.begin(), free_fixed.end());
     s.solver = internal::make_sparse_spd_solver(options);
   });
-  const auto tf = std::chrono::steady_clock::now();
-  const std::array<Kept_factorisation, 3> kept = read_factorisations(kept_factorisations);
-  std::array<int, 3> taken{};
-  for_each_axis([&](int c) {
-    Axis_system& s = axis[c];
-    s.matrix_hash = matrix_hash(matrices[c]);
-    const bool adopted = !kept[c].factor.empty() && kept[c].matrix_hash == s.matrix_hash &&
-                         s.solver->adopt(matrices[c], kept[c].factor);
-    if (adopted) ++taken[c];
-    else s.solver->compute(matrices[c]);
-  });
-  factor_seconds += seconds_since(tf);
-  factorisations_taken = taken[0] + taken[1] + taken[2];
-  precompute_box_scale_response();
-  if (options.energy == Energy::similarity) precompute_first_step();
 }
 
 void Resizing_solver::Impl::precompute_box_scale_response() {
@@ -761,10 +805,22 @@ Resizing_solver::Resizing_solver(const Protective_mesh& mesh, const std::vector<
                                  double contrast, std::vector<Region_constraint> regions,
                                  const Solver_options& options,
                                  std::vector<Symmetry_constraint> symmetries,
-                                 const std::string& kept_factorisations)
+                                 const std::string& kept_factorisations,
+                                 std::vector<std::int32_t> vertex_order)
     : m_impl(std::make_unique<Impl>()) {
   if (importance.size() != mesh.points.size())
     throw std::invalid_argument("Resizing_solver: one importance value per mesh vertex expected");
+  if (!vertex_order.empty()) {
+    std::vector<bool> seen(mesh.points.size(), false);
+    bool an_order = vertex_order.size() == seen.size();
+    for (std::int32_t v : vertex_order) {
+      an_order = an_order && v >= 0 && std::size_t(v) < seen.size() && !seen[std::size_t(v)];
+      if (an_order) seen[std::size_t(v)] = true;
+    }
+    if (!an_order)
+      throw std::invalid_argument("Resizing_solver: the vertex order is no order of the vertices");
+  }
+  m_impl->vertex_order = std::move(vertex_order);
   if (!(contrast >= 1)) throw Input_error("contrast must be at least 1");
   if (options.steps < 1 || options.iterations < 1)
     throw Input_error("steps and iterations must be at least 1");
@@ -804,6 +860,9 @@ double Resizing_solver::factor_seconds() const { return m_impl->factor_seconds; 
 std::size_t Resizing_solver::precompute_iterations() const { return m_impl->precompute_iterations; }
 bool Resizing_solver::solves_axes_at_once() const { return m_impl->axes_at_once; }
 int Resizing_solver::factorisations_taken() const { return m_impl->factorisations_taken; }
+const std::vector<std::int32_t>& Resizing_solver::vertex_order() const {
+  return m_impl->vertex_order;
+}
 
 std::string Resizing_solver::factorisations() const {
   std::array<std::string, 3> factors;

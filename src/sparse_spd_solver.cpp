@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <mutex>
 #include <type_traits>
 
 namespace CGAL {
@@ -27,6 +28,24 @@ namespace {
 // back (a cached run then skips the factorisations, about half its time)
 class Supernodal_llt : public Eigen::CholmodSupernodalLLT<Sparse_spd_solver::Matrix> {
  public:
+  /// Eigen's analyzePattern(), eliminating in `order` if it is not empty
+  void analyze_pattern(const Sparse_spd_solver::Matrix& A, const std::vector<std::int32_t>& order) {
+    if (order.empty()) return analyzePattern(A);
+    if (m_cholmodFactor) cholmod_free_factor(&m_cholmodFactor, &cholmod());
+    cholmod_sparse view = Eigen::viewAsCholmod(A.selfadjointView<UpLo>());
+    const int methods = cholmod().nmethods, ordering = cholmod().method[0].ordering;
+    cholmod().nmethods = 1;
+    cholmod().method[0].ordering = CHOLMOD_GIVEN;
+    m_cholmodFactor = cholmod_analyze_p(&view, const_cast<std::int32_t*>(order.data()), nullptr,
+                                        0, &cholmod());
+    cholmod().nmethods = methods;
+    cholmod().method[0].ordering = ordering;
+    m_isInitialized = true;
+    m_analysisIsOk = m_cholmodFactor != nullptr;
+    m_info = m_analysisIsOk ? Eigen::Success : Eigen::InvalidInput;
+    m_factorizationIsOk = false;
+  }
+
   std::string factor_bytes() const {
     const cholmod_factor* L = m_cholmodFactor;
     if (!L || !m_factorizationIsOk || !L->is_super || !L->is_ll || L->itype != CHOLMOD_INT ||
@@ -131,17 +150,27 @@ class Direct_solver final : public Sparse_spd_solver {
  public:
   Direct_solver() {
 #ifdef CAR3_HAS_CHOLMOD
-    // AMD alone: CHOLMOD's default also tries METIS, which on the 8k-vertex
-    // systems of 47k tets cost more than it saved (the whole solver setup
-    // 0.96-0.97 s against 1.14-1.18 s, back-substitutions no slower)
+    // Given no order, AMD alone: CHOLMOD's default also tries METIS, which
+    // on the 8k-vertex systems of 47k tets cost more than it saved (the
+    // whole solver setup 0.96-0.97 s against 1.14-1.18 s) when each system
+    // was ordered on its own (now one order serves a mesh's systems)
     if constexpr (keeps_factor) {
       m_factor.cholmod().nmethods = 1;
       m_factor.cholmod().method[0].ordering = CHOLMOD_AMD;
     }
 #endif
   }
-  void compute(const Matrix& A) override {
+  void compute(const Matrix& A, const std::vector<std::int32_t>& order) override {
+#ifdef CAR3_HAS_CHOLMOD
+    if constexpr (keeps_factor) {
+      m_factor.analyze_pattern(A, order);
+      if (m_factor.info() == Eigen::Success) m_factor.factorize(A);
+    } else {
+      m_factor.compute(A);
+    }
+#else
     m_factor.compute(A);
+#endif
     if (m_factor.info() != Eigen::Success)
       throw Resizing_failure("the resizing system could not be factorised (not positive definite)");
   }
@@ -172,7 +201,7 @@ class Pcg_solver final : public Sparse_spd_solver {
     m_cg.setTolerance(tolerance);
     m_cg.setMaxIterations(max_iterations);
   }
-  void compute(const Matrix& A) override {
+  void compute(const Matrix& A, const std::vector<std::int32_t>&) override {
     m_matrix = A;  // Eigen's iterative solvers keep a reference to their matrix
     m_cg.compute(m_matrix);
     if (m_cg.info() != Eigen::Success)
@@ -219,6 +248,31 @@ bool blas_takes_concurrent_calls() {
 }
 
 }  // namespace
+
+std::vector<std::int32_t> fill_reducing_order(const Sparse_spd_solver::Matrix& A) {
+#ifdef CAR3_HAS_CHOLMOD
+  // METIS seeds its random numbers at each call but keeps them in globals,
+  // so orderings at once draw each other's (the same 7754-row system,
+  // ordered twice beside two others, filled in 1679382 and 1661186
+  // entries); one at a time, an ordering is the same every run
+  static std::mutex metis;
+  std::vector<std::int32_t> order(std::size_t(A.rows()));
+  cholmod_common common;
+  cholmod_start(&common);
+  common.print = 0;  // a failure gives no order, not a message on stdout
+  cholmod_sparse view = Eigen::viewAsCholmod(A.selfadjointView<Eigen::Lower>());
+  bool ordered;
+  {
+    const std::lock_guard<std::mutex> lock(metis);
+    ordered = cholmod_metis(&view, nullptr, 0, false, order.data(), &common);
+  }
+  cholmod_finish(&common);
+  if (ordered) return order;
+#else
+  (void)A;
+#endif
+  return {};
+}
 
 bool may_solve_concurrently(const Solver_options& options) {
   return options.linear_solver != Linear_solver::cholmod || blas_takes_concurrent_calls();

@@ -10,9 +10,11 @@
 #include <CGAL/Content_aware_resizing_3/resizing_solver.h>
 
 #include <Eigen/SparseCore>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace CGAL {
 namespace Content_aware_resizing_3 {
@@ -25,8 +27,10 @@ class Sparse_spd_solver {
   using Matrix = Eigen::SparseMatrix<double>;
   virtual ~Sparse_spd_solver() = default;
   /// factorises A (PCG: its preconditioner, and keeps a copy of A); throws
-  /// `Resizing_failure` if A is not positive definite
-  virtual void compute(const Matrix& A) = 0;
+  /// `Resizing_failure` if A is not positive definite. CHOLMOD eliminates
+  /// A's rows in `order` (a permutation of them) if it is not empty, else
+  /// in its own order (AMD); the other back ends ignore it.
+  virtual void compute(const Matrix& A, const std::vector<std::int32_t>& order) = 0;
   /// x with A x = b, iterations from `guess` (the direct solvers ignore it);
   /// throws `Resizing_failure` if PCG does not converge
   virtual Eigen::VectorXd solve(const Eigen::VectorXd& b, const Eigen::VectorXd& guess) const = 0;
@@ -47,6 +51,11 @@ class Sparse_spd_solver {
 
 /// the back end `options.linear_solver`; throws `Input_error` if this build lacks it
 std::unique_ptr<Sparse_spd_solver> make_sparse_spd_solver(const Solver_options& options);
+
+/// A fill-reducing order of the rows of the symmetric `A` (its lower
+/// triangle is read) for `Sparse_spd_solver::compute()`: METIS's nested
+/// dissection, through CHOLMOD. Empty without CHOLMOD, or if it fails.
+std::vector<std::int32_t> fill_reducing_order(const Sparse_spd_solver::Matrix& A);
 
 /// whether solvers of `options.linear_solver` may run on several threads at
 /// once (see `Solver_options::concurrent_axes`)

@@ -377,6 +377,53 @@ TEST_F(Barbell, KeptFactorisationsGiveTheFreshResultAndOnlyForTheirMatrix) {
   EXPECT_EQ(taken(patched(first_row, std::int32_t(n))), 2);  // a row past the last
 }
 
+// The factorisations' vertex order depends on the mesh alone: made the same
+// each time (METIS is called one ordering at a time, even from solvers built
+// at once), and a solver given it gives the result of one that made it. Any
+// other order of the vertices changes the rounding only.
+TEST_F(Barbell, TheVertexOrderIsTheMeshsAndAnyOrderGivesTheSameSolve) {
+  const CAR::Protective_mesh& mesh = resizer->protective_mesh();
+  auto solver = [&](std::vector<std::int32_t> order) {
+    CAR::Solver_options options;
+    options.iterations = 2;
+    return CAR::Resizing_solver(mesh, resizer->mesh_importance(), 1000, {}, options, {mirror()},
+                                "", std::move(order));
+  };
+  const CAR::Vec3 target{1.5, 1.2, 1};
+  const std::size_t n = mesh.points.size();
+  std::vector<std::int32_t> reversed(n);
+  for (std::size_t v = 0; v < n; ++v) reversed[v] = std::int32_t(n - 1 - v);
+  std::vector<std::int32_t> repeated = reversed;
+  repeated[0] = repeated[1];
+  std::vector<std::int32_t> beyond = reversed;
+  beyond[0] = std::int32_t(n);
+  for (const auto& bad : {repeated, beyond, std::vector<std::int32_t>(reversed.begin() + 1,
+                                                                      reversed.end())})
+    EXPECT_THROW(solver(bad), std::invalid_argument);
+  if (CAR::default_linear_solver() != CAR::Linear_solver::cholmod) GTEST_SKIP() << "no CHOLMOD";
+
+  const CAR::Resizing_solver fresh = solver({});
+  const std::vector<std::int32_t> order = fresh.vertex_order();
+  ASSERT_EQ(order.size(), n);
+  std::vector<std::int32_t> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t v = 0; v < n; ++v) ASSERT_EQ(sorted[v], std::int32_t(v));
+  EXPECT_NE(order, reversed);
+  std::vector<std::vector<std::int32_t>> at_once(3);
+  std::vector<std::thread> threads;
+  for (auto& made : at_once) threads.emplace_back([&] { made = solver({}).vertex_order(); });
+  for (std::thread& t : threads) t.join();
+  for (const auto& made : at_once) EXPECT_EQ(made, order);
+
+  const CAR::Solve_result expected = fresh.solve(target);
+  const CAR::Resizing_solver given = solver(order);
+  EXPECT_EQ(given.vertex_order(), order);
+  EXPECT_EQ(given.solve(target).positions, expected.positions);
+  const CAR::Resizing_solver other = solver(reversed);
+  EXPECT_EQ(other.vertex_order(), reversed);
+  EXPECT_LT(largest_difference(other.solve(target), expected), 1e-9 * mesh.box.diagonal());
+}
+
 // The global step is linear in the box scale once its targets are set, so
 // rescaling a solve is exact where the targets stay: the paper's energy
 // (none), and the precomputed first step while the smallest factor, its

@@ -11,6 +11,7 @@
 #include <CGAL/Content_aware_resizing_3/symmetry.h>
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,8 +38,9 @@ enum class Energy {
 /// with the fastest iterations, and SimplicialLDLT factoring 3.5x slower than
 /// CHOLMOD at 140k tets.
 enum class Linear_solver {
-  /// CHOLMOD's supernodal Cholesky factorisation (AMD ordering); only in
-  /// builds with CHOLMOD, where it is the default
+  /// CHOLMOD's supernodal Cholesky factorisation, in the mesh's nested
+  /// dissection order (`Resizing_solver::vertex_order()`); only in builds
+  /// with CHOLMOD, where it is the default
   cholmod,
   /// Eigen's SimplicialLDLT factorisation (AMD ordering): the default
   /// without CHOLMOD
@@ -214,12 +216,16 @@ class Resizing_solver {
   /// takes its factorisation from `kept_factorisations` (the
   /// `factorisations()` of an earlier solver, perhaps from disk) instead of
   /// factorising, where they hold one made for exactly its matrix and CHOLMOD's
-  /// check of the factor passes; any other bytes are ignored.
+  /// check of the factor passes; any other bytes are ignored. CHOLMOD
+  /// eliminates the mesh vertices in `vertex_order` (the `vertex_order()` of
+  /// an earlier solver on the same mesh), or in one it computes if that is
+  /// empty; `std::invalid_argument` if it is not an order of the vertices.
   Resizing_solver(const Protective_mesh& mesh, const std::vector<double>& importance,
                   double contrast, std::vector<Region_constraint> regions,
                   const Solver_options& options,
                   std::vector<Symmetry_constraint> symmetries = {},
-                  const std::string& kept_factorisations = {});
+                  const std::string& kept_factorisations = {},
+                  std::vector<std::int32_t> vertex_order = {});
   ~Resizing_solver();
   /// takes over the state of the moved-from solver, which may then only be
   /// destroyed or assigned to
@@ -269,6 +275,13 @@ class Resizing_solver {
   /// how many of the three systems took their factorisation from the
   /// constructor's `kept_factorisations`
   int factorisations_taken() const;
+  /// the order in which the factorisations eliminate the mesh vertices:
+  /// the constructor's, or METIS's nested dissection of the mesh computed
+  /// when one was needed (CHOLMOD's own, AMD, if METIS failed or the build
+  /// has no CHOLMOD: then empty). It depends on the mesh alone and takes
+  /// about 80 ms at 47k tetrahedra (bench/RESULTS.md): a solver given it
+  /// skips that.
+  const std::vector<std::int32_t>& vertex_order() const;
   /// whether this solver factorises and solves its three coordinate systems
   /// at once (`Solver_options::concurrent_axes`)
   bool solves_axes_at_once() const;
