@@ -6,6 +6,8 @@
 #include <CGAL/Spatial_sort_traits_adapter_3.h>
 #include <CGAL/property_map.h>
 #include <CGAL/spatial_sort.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <numeric>
@@ -137,11 +139,14 @@ Eigen::SparseMatrix<double, Eigen::RowMajor> Embedding::matrix(const Protective_
 std::vector<Vec3> Embedding::interpolate(const Protective_mesh& mesh,
                                          const std::vector<Vec3>& positions) const {
   std::vector<Vec3> out(size(), {0, 0, 0});
-  for (std::size_t i = 0; i < size(); ++i)
-    for (int k = 0; k < 4; ++k) {
-      const Vec3& q = positions[mesh.tets[tet[i]][k]];
-      for (int a = 0; a < 3; ++a) out[i][a] += weights[i][k] * q[a];
-    }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, size(), 4096),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t i = range.begin(); i != range.end(); ++i)
+                        for (int k = 0; k < 4; ++k) {
+                          const Vec3& q = positions[mesh.tets[tet[i]][k]];
+                          for (int a = 0; a < 3; ++a) out[i][a] += weights[i][k] * q[a];
+                        }
+                    });
   return out;
 }
 

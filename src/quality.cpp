@@ -3,11 +3,15 @@
 #include <CGAL/Content_aware_resizing_3/internal/eigen_conversions.h>
 #include <CGAL/Content_aware_resizing_3/quality.h>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_reduce.h>
+
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace CGAL {
 namespace Content_aware_resizing_3 {
@@ -70,14 +74,21 @@ Anisotropy_summary summarize_anisotropy(const std::vector<Vec3>& before,
 
 std::size_t flipped_faces(const std::vector<Vec3>& reference, const std::vector<Vec3>& after,
                           const std::vector<std::array<std::size_t, 3>>& triangles) {
-  std::size_t flipped = 0;
-  for (const auto& f : triangles) {
-    auto normal = [&](const std::vector<Vec3>& p) {
-      return (vec(p[f[1]]) - vec(p[f[0]])).cross(vec(p[f[2]]) - vec(p[f[0]]));
-    };
-    if (normal(reference).dot(normal(after)) < 0) ++flipped;
-  }
-  return flipped;
+  // the fold check of every solve of a target: 3 ms on one core for
+  // bunny00 Loop 1's 302k faces, 9 times per target that retries
+  return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, triangles.size(), 4096), std::size_t(0),
+      [&](const tbb::blocked_range<std::size_t>& range, std::size_t flipped) {
+        for (std::size_t t = range.begin(); t != range.end(); ++t) {
+          const auto& f = triangles[t];
+          auto normal = [&](const std::vector<Vec3>& p) {
+            return (vec(p[f[1]]) - vec(p[f[0]])).cross(vec(p[f[2]]) - vec(p[f[0]]));
+          };
+          flipped += normal(reference).dot(normal(after)) < 0;
+        }
+        return flipped;
+      },
+      std::plus<>());
 }
 
 Vec3 extent_error(const std::vector<Vec3>& after, const Axis_box& target) {
