@@ -2,12 +2,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // The linear solver back ends side by side on one protective mesh of the
-// barbell (Mesh_3 output varies between processes, so every back end gets
-// the same mesh): factorisation, a new target with the precomputed first
-// step, and 3 iterations x 2 progressive steps, with PCG cold and warm and
-// CHOLMOD also given the vertex order an earlier solver made (as a retry
-// is), printed as a Markdown table for bench/RESULTS.md.
-//   bench_linear_solvers [TETS] [RUNS]
+// barbell, or of MODEL with its automatic importance for a stretch along any
+// axis (every back end gets the same mesh): factorisation, a new target
+// with the precomputed first step, and 3 iterations x 2 progressive steps,
+// with PCG cold and warm and CHOLMOD also given the vertex order an earlier
+// solver made (as a retry is), printed as a Markdown table for
+// bench/RESULTS.md.
+//   bench_linear_solvers [TETS] [RUNS] [MODEL]
+#include <CGAL/Content_aware_resizing_3/model_importance.h>
+#include <CGAL/Content_aware_resizing_3/model_io.h>
 #include <CGAL/Content_aware_resizing_3/model_resizer.h>
 #include <CGAL/Content_aware_resizing_3/scene_generator.h>
 
@@ -16,6 +19,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -60,10 +64,16 @@ int main(int argc, char** argv) {
   CAR::use_one_blas_thread();  // as car_resize: the three axes factorised at once
   const std::size_t tets = argc > 1 ? std::stoul(argv[1]) : 50000;
   const int runs = argc > 2 ? std::stoi(argv[2]) : 5;
-  const CAR::Scene scene = CAR::make_barbell();
-  std::vector<double> importance(scene.soup.points.size(), 0.0);
-  for (std::size_t v : scene.important_vertices()) importance[v] = 1;
+  CAR::Scene scene;
+  if (argc > 3) scene.soup = CAR::read_model(argv[3]);
+  else scene = CAR::make_barbell();
   const auto triangles = CAR::triangulate_polygons(scene.soup).triangles;
+  std::vector<double> importance(scene.soup.points.size(), 0.0);
+  if (argc > 3)
+    importance = CAR::compute_model_importance(scene.soup.points, triangles, std::nullopt, {})
+                     .importance;
+  else
+    for (std::size_t v : scene.important_vertices()) importance[v] = 1;
 
   CAR::Resizing_options options;
   options.protective_mesh.target_tets = tets;
@@ -74,7 +84,7 @@ int main(int argc, char** argv) {
   // `order`: the vertex order of an earlier solver, which a later solver on
   // the mesh (a retry) is given
   auto make_solver = [&](CAR::Linear_solver linear_solver, int iterations, int steps, bool warm,
-                         const std::vector<std::int32_t>& order = {}) {
+                         const CAR::Vertex_order& order = {}) {
     CAR::Solver_options s = options.solver;
     s.linear_solver = linear_solver;
     s.iterations = iterations;
@@ -93,10 +103,10 @@ int main(int argc, char** argv) {
 
   std::vector<CAR::Vec3> reference_one, reference_many;  // CHOLMOD's
   // CHOLMOD's vertex order, made by the first CHOLMOD solver
-  const std::vector<std::int32_t> cholmod_order =
+  const CAR::Vertex_order cholmod_order =
       CAR::default_linear_solver() == CAR::Linear_solver::cholmod
           ? make_solver(CAR::Linear_solver::cholmod, 1, 1, true).vertex_order()
-          : std::vector<std::int32_t>{};
+          : CAR::Vertex_order{};
   const struct {
     CAR::Linear_solver solver;
     const char* name;
@@ -111,22 +121,22 @@ int main(int argc, char** argv) {
       std::printf("| %s | not in this build | | | | | | | | |\n", back_end.name);
       continue;
     }
-    const std::vector<std::int32_t> order =
-        back_end.order_given ? cholmod_order : std::vector<std::int32_t>{};
+    const CAR::Vertex_order order = back_end.order_given ? cholmod_order : CAR::Vertex_order{};
     // setup: the three matrices, their factorisations and the precomputed
     // first step (what a new solver costs once the mesh exists)
     std::vector<double> factor, setup;
-    std::size_t setup_iterations = 0, factor_bytes = 0;
+    std::size_t setup_iterations = 0;
     for (int k = 0; k < runs; ++k) {
       const auto t0 = std::chrono::steady_clock::now();
       const CAR::Resizing_solver solver = make_solver(back_end.solver, 1, 1, true, order);
       setup.push_back(seconds_since(t0));
       factor.push_back(solver.factor_seconds());
       setup_iterations = solver.precompute_iterations();
-      factor_bytes = solver.factorisations().size();
     }
-    const Timed_solve one =
-        time_solves(make_solver(back_end.solver, 1, 1, true, order), scale, runs);
+    const CAR::Resizing_solver first_step_solver =
+        make_solver(back_end.solver, 1, 1, true, order);
+    const std::size_t factor_bytes = first_step_solver.factorisations().size();
+    const Timed_solve one = time_solves(first_step_solver, scale, runs);
     if (reference_one.empty()) reference_one = one.result.positions;
     const bool pcg = back_end.solver == CAR::Linear_solver::pcg;
     for (const bool warm : pcg ? std::vector<bool>{false, true} : std::vector<bool>{true}) {

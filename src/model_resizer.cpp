@@ -472,9 +472,10 @@ struct Model_resizer::Impl {
     retry_solvers.clear();
     kept_factorisations.clear();
   }
-  // The mesh vertices' fill-reducing order, made by the first solver that
-  // factorised and given to the others (`Resizing_solver::vertex_order()`)
-  mutable std::vector<std::int32_t> vertex_order;
+  // The mesh vertices' fill-reducing order, made by the last solver that
+  // made one and given to the next, which takes it if made for the pattern
+  // of its systems (`Resizing_solver::vertex_order()`)
+  mutable Vertex_order vertex_order;
   // The factorisations of a prepared space (`Prepared_space::factorisations`),
   // by attempt, each moved into the solver that takes it
   mutable std::vector<std::string> kept_factorisations;
@@ -634,7 +635,7 @@ struct Model_resizer::Impl {
     auto solver = std::make_unique<Resizing_solver>(
         mesh, mesh_importance, contrast, region_constraints, s, symmetry_constraints, kept,
         vertex_order);
-    if (vertex_order.empty()) vertex_order = solver->vertex_order();
+    if (!solver->vertex_order().vertices.empty()) vertex_order = solver->vertex_order();
     if (!kept.empty())
       log(solver->factorisations_taken() == 3
               ? "the prepared space's factorisations taken"

@@ -74,7 +74,7 @@ Anisotropy_summary summarize_anisotropy(const std::vector<Vec3>& before,
 
 std::size_t flipped_faces(const std::vector<Vec3>& reference, const std::vector<Vec3>& after,
                           const std::vector<std::array<std::size_t, 3>>& triangles) {
-  // the fold check of every solve of a target: 3 ms on one core for
+  // the fold check of every solve of a target: 2 ms on one core for
   // bunny00 Loop 1's 302k faces, 9 times per target that retries
   return tbb::parallel_reduce(
       tbb::blocked_range<std::size_t>(0, triangles.size(), 4096), std::size_t(0),

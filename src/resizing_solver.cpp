@@ -152,14 +152,14 @@ struct Kept_factorisation {
 
 constexpr char factorisations_magic[] = "Content_aware_resizing_3 factorisations 1";
 
-// the pattern and values of a compressed matrix
-std::uint64_t matrix_hash(const Sparse& A) {
+// the pattern of a compressed matrix, and its values too if `with_values`
+std::uint64_t matrix_hash(const Sparse& A, bool with_values = true) {
   internal::Hash64 hash;
   const std::int64_t size[2] = {A.rows(), A.nonZeros()};
   hash.add(size, sizeof size);
   hash.add(A.outerIndexPtr(), sizeof(int) * std::size_t(A.outerSize() + 1));
   hash.add(A.innerIndexPtr(), sizeof(int) * std::size_t(A.nonZeros()));
-  hash.add(A.valuePtr(), sizeof(double) * std::size_t(A.nonZeros()));
+  if (with_values) hash.add(A.valuePtr(), sizeof(double) * std::size_t(A.nonZeros()));
   return hash.value();
 }
 
@@ -242,7 +242,24 @@ struct Resizing_solver::Impl {
   double factor_seconds = 0;
   int factorisations_taken = 0;
   // the mesh vertices' fill-reducing order (`Resizing_solver::vertex_order()`)
-  std::vector<std::int32_t> vertex_order;
+  Vertex_order vertex_order;
+  /// `shared` with the symmetry pairs' couplings: the pattern of the
+  /// systems at the mesh vertices, which one order serves
+  Sparse with_symmetry_couplings(const Sparse& shared) const {
+    Triplets couplings;
+    for (const Symmetry_data& d : symmetries)
+      for (const auto& [p, q] : d.constraint.pairs) {
+        std::array<std::size_t, 8> row;
+        for (int i = 0; i < 4; ++i) row[std::size_t(i)] = p.vertices[std::size_t(i)];
+        for (int i = 0; i < 4; ++i) row[std::size_t(i) + 4] = q.vertices[std::size_t(i)];
+        for (std::size_t a : row)
+          for (std::size_t b : row) couplings.emplace_back(int(a), int(b), 1.0);
+      }
+    Sparse pattern(shared.rows(), shared.cols());
+    pattern.setFromTriplets(couplings.begin(), couplings.end());
+    pattern += shared.cwiseAbs();  // no entry cancelled
+    return pattern;
+  }
   std::size_t precompute_iterations = 0;
 
   // per relation and pair, a value for the row of each axis
@@ -287,8 +304,10 @@ struct Resizing_solver::Impl {
       if (vertex_order.empty()) return {};
       std::vector<std::int32_t> order;
       order.reserve(free_unknowns.size());
-      for (std::int32_t v : vertex_order)
-        if (free_index[std::size_t(v)] >= 0) order.push_back(std::int32_t(free_index[std::size_t(v)]));
+      for (std::int32_t v : vertex_order) {
+        const std::int64_t i = free_index[std::size_t(v)];
+        if (i >= 0) order.push_back(std::int32_t(i));
+      }
       for (std::size_t u = vertex_order.size(); u < unknowns; ++u)
         order.push_back(std::int32_t(free_index[u]));
       return order;
@@ -468,26 +487,33 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
 
   // The three systems are the shared matrix (and the symmetries' rows) at
   // their free unknowns: one order of the mesh vertices serves them all, and
-  // the other solvers of this mesh. On bunny00 Loop 1's 47.5k tets METIS's
-  // filled the factors with 1.6M entries against AMD's 2.4M, in 0.4 of the
-  // operations; ordering takes about as long as assembling the systems, so
-  // it is made beside that unless factorisations are kept (then it is made
-  // only for one not taken).
-  auto order_vertices = [&] {
-    if (vertex_order.empty()) vertex_order = internal::fill_reducing_order(shared);
-  };
+  // the other solvers of this mesh whose matrices have the same pattern.
+  // METIS's made bunny00 Loop 1's factors (47.5k tets) 54 MB against AMD's
+  // 78 MB; it takes 71-82 ms there, longer than the assembly beside which
+  // it is made (unless factorisations are kept: then only for one not taken).
+  shared.makeCompressed();
+  prepare_symmetries(symmetry_input);
   const bool ordered_by_cholmod = options.linear_solver == Linear_solver::cholmod;
-  std::array<Sparse, 3> matrices;
-  auto assemble = [&] {
-    prepare_symmetries(symmetry_input);
-    assemble_axis_systems(shared, matrices);
+  const Sparse coupled = symmetries.empty() ? Sparse() : with_symmetry_couplings(shared);
+  const Sparse& pattern = symmetries.empty() ? shared : coupled;
+  const std::uint64_t pattern_hash = matrix_hash(pattern, false);
+  if (!ordered_by_cholmod) vertex_order = {};
+  else if (vertex_order.pattern != pattern_hash) vertex_order = {{}, pattern_hash};
+  std::once_flag ordered;
+  auto order_vertices = [&] {
+    std::call_once(ordered, [&] {
+      if (vertex_order.vertices.empty())
+        vertex_order.vertices = internal::fill_reducing_order(pattern);
+    });
   };
-  if (ordered_by_cholmod && kept_factorisations.empty()) tbb::parallel_invoke(order_vertices, assemble);
-  else assemble();
+  std::array<Sparse, 3> matrices;
+  if (ordered_by_cholmod && vertex_order.vertices.empty() && kept_factorisations.empty())
+    tbb::parallel_invoke(order_vertices, [&] { assemble_axis_systems(shared, matrices); });
+  else
+    assemble_axis_systems(shared, matrices);
   const auto tf = std::chrono::steady_clock::now();
   const std::array<Kept_factorisation, 3> kept = read_factorisations(kept_factorisations);
   std::array<int, 3> taken{};
-  std::once_flag ordered;
   for_each_axis([&](int c) {
     Axis_system& s = axis[c];
     s.matrix_hash = matrix_hash(matrices[c]);
@@ -497,8 +523,9 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
       ++taken[c];
       return;
     }
-    if (ordered_by_cholmod) std::call_once(ordered, order_vertices);
-    s.solver->compute(matrices[c], s.free_order(vertex_order));
+    if (!ordered_by_cholmod) return s.solver->compute(matrices[c], {});
+    order_vertices();
+    s.solver->compute(matrices[c], s.free_order(vertex_order.vertices));
   });
   factor_seconds += seconds_since(tf);
   factorisations_taken = taken[0] + taken[1] + taken[2];
@@ -806,14 +833,14 @@ Resizing_solver::Resizing_solver(const Protective_mesh& mesh, const std::vector<
                                  const Solver_options& options,
                                  std::vector<Symmetry_constraint> symmetries,
                                  const std::string& kept_factorisations,
-                                 std::vector<std::int32_t> vertex_order)
+                                 Vertex_order vertex_order)
     : m_impl(std::make_unique<Impl>()) {
   if (importance.size() != mesh.points.size())
     throw std::invalid_argument("Resizing_solver: one importance value per mesh vertex expected");
-  if (!vertex_order.empty()) {
+  if (!vertex_order.vertices.empty()) {
     std::vector<bool> seen(mesh.points.size(), false);
-    bool an_order = vertex_order.size() == seen.size();
-    for (std::int32_t v : vertex_order) {
+    bool an_order = vertex_order.vertices.size() == seen.size();
+    for (std::int32_t v : vertex_order.vertices) {
       an_order = an_order && v >= 0 && std::size_t(v) < seen.size() && !seen[std::size_t(v)];
       if (an_order) seen[std::size_t(v)] = true;
     }
@@ -860,9 +887,7 @@ double Resizing_solver::factor_seconds() const { return m_impl->factor_seconds; 
 std::size_t Resizing_solver::precompute_iterations() const { return m_impl->precompute_iterations; }
 bool Resizing_solver::solves_axes_at_once() const { return m_impl->axes_at_once; }
 int Resizing_solver::factorisations_taken() const { return m_impl->factorisations_taken; }
-const std::vector<std::int32_t>& Resizing_solver::vertex_order() const {
-  return m_impl->vertex_order;
-}
+const Vertex_order& Resizing_solver::vertex_order() const { return m_impl->vertex_order; }
 
 std::string Resizing_solver::factorisations() const {
   std::array<std::string, 3> factors;

@@ -28,9 +28,14 @@ namespace {
 // back (a cached run then skips the factorisations, about half its time)
 class Supernodal_llt : public Eigen::CholmodSupernodalLLT<Sparse_spd_solver::Matrix> {
  public:
-  /// Eigen's analyzePattern(), eliminating in `order` if it is not empty
-  void analyze_pattern(const Sparse_spd_solver::Matrix& A, const std::vector<std::int32_t>& order) {
-    if (order.empty()) return analyzePattern(A);
+  /// Eigen's analyzePattern(), eliminating in `order` if it is not empty;
+  /// false if CHOLMOD could not (out of memory: its status is kept)
+  bool analyze_in_order(const Sparse_spd_solver::Matrix& A,
+                        const std::vector<std::int32_t>& order) {
+    if (order.empty()) {
+      analyzePattern(A);
+      return m_cholmodFactor != nullptr;
+    }
     if (m_cholmodFactor) cholmod_free_factor(&m_cholmodFactor, &cholmod());
     cholmod_sparse view = Eigen::viewAsCholmod(A.selfadjointView<UpLo>());
     const int methods = cholmod().nmethods, ordering = cholmod().method[0].ordering;
@@ -44,6 +49,7 @@ class Supernodal_llt : public Eigen::CholmodSupernodalLLT<Sparse_spd_solver::Mat
     m_analysisIsOk = m_cholmodFactor != nullptr;
     m_info = m_analysisIsOk ? Eigen::Success : Eigen::InvalidInput;
     m_factorizationIsOk = false;
+    return m_analysisIsOk;
   }
 
   std::string factor_bytes() const {
@@ -160,17 +166,16 @@ class Direct_solver final : public Sparse_spd_solver {
     }
 #endif
   }
-  void compute(const Matrix& A, const std::vector<std::int32_t>& order) override {
+  void compute(const Matrix& A, [[maybe_unused]] const std::vector<std::int32_t>& order) override {
 #ifdef CAR3_HAS_CHOLMOD
     if constexpr (keeps_factor) {
-      m_factor.analyze_pattern(A, order);
-      if (m_factor.info() == Eigen::Success) m_factor.factorize(A);
-    } else {
-      m_factor.compute(A);
+      if (!m_factor.analyze_in_order(A, order))
+        throw Resizing_failure("the resizing system could not be analysed (CHOLMOD status " +
+                               std::to_string(m_factor.cholmod().status) + ")");
+      m_factor.factorize(A);
     }
-#else
-    m_factor.compute(A);
 #endif
+    if constexpr (!keeps_factor) m_factor.compute(A);
     if (m_factor.info() != Eigen::Success)
       throw Resizing_failure("the resizing system could not be factorised (not positive definite)");
   }
@@ -191,6 +196,8 @@ class Direct_solver final : public Sparse_spd_solver {
  private:
 #ifdef CAR3_HAS_CHOLMOD
   static constexpr bool keeps_factor = std::is_same_v<Factorization, Supernodal_llt>;
+#else
+  static constexpr bool keeps_factor = false;
 #endif
   Factorization m_factor;
 };

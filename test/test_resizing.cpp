@@ -377,33 +377,42 @@ TEST_F(Barbell, KeptFactorisationsGiveTheFreshResultAndOnlyForTheirMatrix) {
   EXPECT_EQ(taken(patched(first_row, std::int32_t(n))), 2);  // a row past the last
 }
 
-// The factorisations' vertex order depends on the mesh alone: made the same
-// each time (METIS is called one ordering at a time, even from solvers built
-// at once), and a solver given it gives the result of one that made it. Any
-// other order of the vertices changes the rounding only.
+// The factorisations' vertex order depends on the pattern of the systems:
+// made the same each time (METIS is called one ordering at a time, even
+// from solvers built at once), and a solver given it gives the result of
+// one that made it; one made for another pattern is not taken. Any other
+// order of the vertices changes the rounding only; PCG ignores it.
 TEST_F(Barbell, TheVertexOrderIsTheMeshsAndAnyOrderGivesTheSameSolve) {
   const CAR::Protective_mesh& mesh = resizer->protective_mesh();
-  auto solver = [&](std::vector<std::int32_t> order) {
+  auto solver = [&](CAR::Vertex_order order, double contrast = 1000,
+                    const std::string& kept = "",
+                    CAR::Linear_solver back_end = CAR::default_linear_solver()) {
     CAR::Solver_options options;
     options.iterations = 2;
-    return CAR::Resizing_solver(mesh, resizer->mesh_importance(), 1000, {}, options, {mirror()},
-                                "", std::move(order));
+    options.linear_solver = back_end;
+    return CAR::Resizing_solver(mesh, resizer->mesh_importance(), contrast, {}, options,
+                                {mirror()}, kept, std::move(order));
   };
   const CAR::Vec3 target{1.5, 1.2, 1};
   const std::size_t n = mesh.points.size();
   std::vector<std::int32_t> reversed(n);
   for (std::size_t v = 0; v < n; ++v) reversed[v] = std::int32_t(n - 1 - v);
-  std::vector<std::int32_t> repeated = reversed;
-  repeated[0] = repeated[1];
-  std::vector<std::int32_t> beyond = reversed;
-  beyond[0] = std::int32_t(n);
-  for (const auto& bad : {repeated, beyond, std::vector<std::int32_t>(reversed.begin() + 1,
-                                                                      reversed.end())})
-    EXPECT_THROW(solver(bad), std::invalid_argument);
+  std::vector<std::vector<std::int32_t>> bad(4, reversed);
+  bad[0][0] = bad[0][1];             // a vertex twice
+  bad[1][0] = std::int32_t(n);       // past the last
+  bad[2][0] = -1;                    // before the first
+  bad[3].pop_back();                 // one short
+  for (auto& order : bad) EXPECT_THROW(solver({order, 0}), std::invalid_argument);
+  const auto pcg = CAR::Linear_solver::pcg;  // as the other back ends that order on their own
+  const CAR::Resizing_solver ignoring = solver({reversed, 0}, 1000, "", pcg);
+  EXPECT_TRUE(ignoring.vertex_order().vertices.empty());
+  EXPECT_EQ(ignoring.solve(target).positions, solver({}, 1000, "", pcg).solve(target).positions);
   if (CAR::default_linear_solver() != CAR::Linear_solver::cholmod) GTEST_SKIP() << "no CHOLMOD";
 
   const CAR::Resizing_solver fresh = solver({});
-  const std::vector<std::int32_t> order = fresh.vertex_order();
+  const CAR::Vertex_order made = fresh.vertex_order();
+  const std::vector<std::int32_t>& order = made.vertices;
+  if (order.empty()) GTEST_SKIP() << "CHOLMOD without METIS";
   ASSERT_EQ(order.size(), n);
   std::vector<std::int32_t> sorted = order;
   std::sort(sorted.begin(), sorted.end());
@@ -411,17 +420,36 @@ TEST_F(Barbell, TheVertexOrderIsTheMeshsAndAnyOrderGivesTheSameSolve) {
   EXPECT_NE(order, reversed);
   std::vector<std::vector<std::int32_t>> at_once(3);
   std::vector<std::thread> threads;
-  for (auto& made : at_once) threads.emplace_back([&] { made = solver({}).vertex_order(); });
+  for (auto& other : at_once)
+    threads.emplace_back([&] { other = solver({}).vertex_order().vertices; });
   for (std::thread& t : threads) t.join();
-  for (const auto& made : at_once) EXPECT_EQ(made, order);
+  for (const auto& other : at_once) EXPECT_EQ(other, order);
 
   const CAR::Solve_result expected = fresh.solve(target);
-  const CAR::Resizing_solver given = solver(order);
-  EXPECT_EQ(given.vertex_order(), order);
+  const CAR::Resizing_solver given = solver(made);
+  EXPECT_EQ(given.vertex_order().vertices, order);
   EXPECT_EQ(given.solve(target).positions, expected.positions);
-  const CAR::Resizing_solver other = solver(reversed);
-  EXPECT_EQ(other.vertex_order(), reversed);
+  // another order: the first vertex eliminated last (with the reversed
+  // order's fill, this solver took 1.6 s to set up, against about 0.5 s)
+  std::vector<std::int32_t> rotated(order.begin() + 1, order.end());
+  rotated.push_back(order.front());
+  const CAR::Resizing_solver other = solver({rotated, made.pattern});
+  EXPECT_EQ(other.vertex_order().vertices, rotated);
   EXPECT_LT(largest_difference(other.solve(target), expected), 1e-9 * mesh.box.diagonal());
+  // an order made for another pattern (no symmetry pairs) is not taken
+  CAR::Solver_options options;
+  options.iterations = 2;
+  const CAR::Resizing_solver unpaired(mesh, resizer->mesh_importance(), 1000, {}, options, {},
+                                      "", {rotated, made.pattern});
+  EXPECT_NE(unpaired.vertex_order().pattern, made.pattern);
+  EXPECT_NE(unpaired.vertex_order().vertices, rotated);
+  // with kept factorisations: the order is made only for a system not taken
+  const std::string kept = fresh.factorisations();
+  EXPECT_TRUE(solver({}, 1000, kept).vertex_order().vertices.empty());
+  const CAR::Resizing_solver refused = solver({}, 100, kept);
+  EXPECT_EQ(refused.factorisations_taken(), 0);
+  EXPECT_EQ(refused.vertex_order().vertices, order);
+  EXPECT_EQ(refused.solve(target).positions, solver(made, 100).solve(target).positions);
 }
 
 // The global step is linear in the box scale once its targets are set, so

@@ -27,8 +27,9 @@ using internal::Hash64;
 using internal::Reader;
 using internal::Writer;
 
-// bumped whenever the layout or what is cached changes
-constexpr char magic[] = "car_resize cache 2";
+// bumped whenever the layout or what is cached changes (3: factors in the
+// mesh's nested-dissection order, which a fresh run now gives)
+constexpr char magic[] = "car_resize cache 3";
 
 std::string file_contents(const std::string& path) {
   std::optional<std::string> bytes = internal::read_whole_file(path);

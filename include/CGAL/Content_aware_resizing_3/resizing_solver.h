@@ -35,7 +35,7 @@ enum class Energy {
 /// (one per coordinate, the matrix fixed, a new right-hand side per solve).
 /// On the barbell all three agree within 1e-10 of the diagonal, and
 /// bench/RESULTS.md measures PCG with the shortest setup, the factorisations
-/// with the fastest iterations, and SimplicialLDLT factoring 3.5x slower than
+/// with the fastest iterations, and SimplicialLDLT factoring 12x slower than
 /// CHOLMOD at 140k tets.
 enum class Linear_solver {
   /// CHOLMOD's supernodal Cholesky factorisation, in the mesh's nested
@@ -192,6 +192,18 @@ struct Solve_result {
 };
 
 /// \ingroup PkgContentAwareResizing3Ref
+/// An order in which CHOLMOD eliminates a protective mesh's vertices, and
+/// the matrix pattern it was made for (`Resizing_solver::vertex_order()`):
+/// a solver on the mesh whose systems have that pattern (the same energy,
+/// a smoothness term or none, the same symmetry pairs) takes it instead of
+/// making its own.
+struct Vertex_order {
+  /// a permutation of the mesh vertices, in CHOLMOD's index type
+  std::vector<std::int32_t> vertices;
+  std::uint64_t pattern = 0;  ///< a hash of the pattern it orders
+};
+
+/// \ingroup PkgContentAwareResizing3Ref
 /// @brief the global step of the resizing, prefactored: one sparse Cholesky
 /// factorisation (or incomplete Cholesky preconditioner, for
 /// `Linear_solver::pcg`) per coordinate, reused by every iteration, every
@@ -218,14 +230,16 @@ class Resizing_solver {
   /// factorising, where they hold one made for exactly its matrix and CHOLMOD's
   /// check of the factor passes; any other bytes are ignored. CHOLMOD
   /// eliminates the mesh vertices in `vertex_order` (the `vertex_order()` of
-  /// an earlier solver on the same mesh), or in one it computes if that is
-  /// empty; `std::invalid_argument` if it is not an order of the vertices.
+  /// an earlier solver on the same mesh) if it was made for the pattern of
+  /// this solver's systems, else in one it makes; any order gives the same
+  /// solution up to rounding. `std::invalid_argument` if its vertices are
+  /// neither empty nor an order of the mesh vertices.
   Resizing_solver(const Protective_mesh& mesh, const std::vector<double>& importance,
                   double contrast, std::vector<Region_constraint> regions,
                   const Solver_options& options,
                   std::vector<Symmetry_constraint> symmetries = {},
                   const std::string& kept_factorisations = {},
-                  std::vector<std::int32_t> vertex_order = {});
+                  Vertex_order vertex_order = {});
   ~Resizing_solver();
   /// takes over the state of the moved-from solver, which may then only be
   /// destroyed or assigned to
@@ -276,12 +290,15 @@ class Resizing_solver {
   /// constructor's `kept_factorisations`
   int factorisations_taken() const;
   /// the order in which the factorisations eliminate the mesh vertices:
-  /// the constructor's, or METIS's nested dissection of the mesh computed
-  /// when one was needed (CHOLMOD's own, AMD, if METIS failed or the build
-  /// has no CHOLMOD: then empty). It depends on the mesh alone and takes
-  /// about 80 ms at 47k tetrahedra (bench/RESULTS.md): a solver given it
-  /// skips that.
-  const std::vector<std::int32_t>& vertex_order() const;
+  /// the constructor's, or METIS's nested dissection of the pattern the
+  /// three systems share (their matrix at the mesh vertices, the symmetry
+  /// pairs' couplings included), made if a factorisation needed one. Its
+  /// vertices are empty if none did (all were taken from
+  /// `kept_factorisations`), for the other back ends, and if METIS failed
+  /// (then CHOLMOD's AMD orders each system). Making it takes 71-82 ms at
+  /// 47.5k tetrahedra (bench/RESULTS.md, "One vertex order per mesh"): a
+  /// solver given it skips that.
+  const Vertex_order& vertex_order() const;
   /// whether this solver factorises and solves its three coordinate systems
   /// at once (`Solver_options::concurrent_axes`)
   bool solves_axes_at_once() const;
