@@ -84,7 +84,7 @@ std::size_t flipped_faces(const std::vector<Vec3>& reference, const std::vector<
           auto normal = [&](const std::vector<Vec3>& p) {
             return (vec(p[f[1]]) - vec(p[f[0]])).cross(vec(p[f[2]]) - vec(p[f[0]]));
           };
-          flipped += normal(reference).dot(normal(after)) < 0;
+          if (normal(reference).dot(normal(after)) < 0) ++flipped;
         }
         return flipped;
       },

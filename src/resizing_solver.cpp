@@ -243,23 +243,6 @@ struct Resizing_solver::Impl {
   int factorisations_taken = 0;
   // the mesh vertices' fill-reducing order (`Resizing_solver::vertex_order()`)
   Vertex_order vertex_order;
-  /// `shared` with the symmetry pairs' couplings: the pattern of the
-  /// systems at the mesh vertices, which one order serves
-  Sparse with_symmetry_couplings(const Sparse& shared) const {
-    Triplets couplings;
-    for (const Symmetry_data& d : symmetries)
-      for (const auto& [p, q] : d.constraint.pairs) {
-        std::array<std::size_t, 8> row;
-        for (int i = 0; i < 4; ++i) row[std::size_t(i)] = p.vertices[std::size_t(i)];
-        for (int i = 0; i < 4; ++i) row[std::size_t(i) + 4] = q.vertices[std::size_t(i)];
-        for (std::size_t a : row)
-          for (std::size_t b : row) couplings.emplace_back(int(a), int(b), 1.0);
-      }
-    Sparse pattern(shared.rows(), shared.cols());
-    pattern.setFromTriplets(couplings.begin(), couplings.end());
-    pattern += shared.cwiseAbs();  // no entry cancelled
-    return pattern;
-  }
   std::size_t precompute_iterations = 0;
 
   // per relation and pair, a value for the row of each axis
@@ -273,6 +256,21 @@ struct Resizing_solver::Impl {
     std::array<bool, 3> free_affine;  // is the affine part an unknown on this axis
   };
   std::vector<Symmetry_data> symmetries;
+  /// `shared` with the symmetry pairs' couplings: the pattern of the
+  /// systems at the mesh vertices, which one order serves
+  Sparse with_symmetry_couplings(const Sparse& shared) const {
+    Triplets couplings;
+    for (const Symmetry_data& d : symmetries)
+      for (const auto& [p, q] : d.constraint.pairs)
+        for (const auto* a : {&p.vertices, &q.vertices})
+          for (const auto* b : {&p.vertices, &q.vertices})
+            for (std::size_t i : *a)
+              for (std::size_t j : *b) couplings.emplace_back(int(i), int(j), 1.0);
+    Sparse pattern(shared.rows(), shared.cols());
+    pattern.setFromTriplets(couplings.begin(), couplings.end());
+    pattern += shared;  // a sparse sum keeps every entry, even one that sums to 0
+    return pattern;
+  }
   // T(p) - q at rest: the term keeps a pair's asymmetry as it was (scaled
   // with the box), so that an approximate symmetry is preserved, not forced.
   // For T the rest map (the first step) and for the T the local step fits
@@ -489,16 +487,19 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
   // their free unknowns: one order of the mesh vertices serves them all, and
   // the other solvers of this mesh whose matrices have the same pattern.
   // METIS's made bunny00 Loop 1's factors (47.5k tets) 54 MB against AMD's
-  // 78 MB; it takes 71-82 ms there, longer than the assembly beside which
-  // it is made (unless factorisations are kept: then only for one not taken).
+  // 78 MB; it took 71-82 ms there, longer than the assembly beside which it
+  // is made (unless factorisations are kept: then only for one not taken).
   shared.makeCompressed();
   prepare_symmetries(symmetry_input);
   const bool ordered_by_cholmod = options.linear_solver == Linear_solver::cholmod;
-  const Sparse coupled = symmetries.empty() ? Sparse() : with_symmetry_couplings(shared);
+  const Sparse coupled =
+      ordered_by_cholmod && !symmetries.empty() ? with_symmetry_couplings(shared) : Sparse();
   const Sparse& pattern = symmetries.empty() ? shared : coupled;
-  const std::uint64_t pattern_hash = matrix_hash(pattern, false);
-  if (!ordered_by_cholmod) vertex_order = {};
-  else if (vertex_order.pattern != pattern_hash) vertex_order = {{}, pattern_hash};
+  if (!ordered_by_cholmod) {
+    vertex_order = {};
+  } else if (const std::uint64_t hash = matrix_hash(pattern, false); vertex_order.pattern != hash) {
+    vertex_order = {{}, hash};
+  }
   std::once_flag ordered;
   auto order_vertices = [&] {
     std::call_once(ordered, [&] {
@@ -523,9 +524,12 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
       ++taken[c];
       return;
     }
-    if (!ordered_by_cholmod) return s.solver->compute(matrices[c], {});
-    order_vertices();
-    s.solver->compute(matrices[c], s.free_order(vertex_order.vertices));
+    if (ordered_by_cholmod) {
+      order_vertices();
+      s.solver->compute(matrices[c], s.free_order(vertex_order.vertices));
+    } else {
+      s.solver->compute(matrices[c], {});
+    }
   });
   factor_seconds += seconds_since(tf);
   factorisations_taken = taken[0] + taken[1] + taken[2];
@@ -840,8 +844,9 @@ Resizing_solver::Resizing_solver(const Protective_mesh& mesh, const std::vector<
   if (!vertex_order.vertices.empty()) {
     std::vector<bool> seen(mesh.points.size(), false);
     bool an_order = vertex_order.vertices.size() == seen.size();
-    for (std::int32_t v : vertex_order.vertices) {
-      an_order = an_order && v >= 0 && std::size_t(v) < seen.size() && !seen[std::size_t(v)];
+    for (std::size_t k = 0; an_order && k < vertex_order.vertices.size(); ++k) {
+      const std::int32_t v = vertex_order.vertices[k];
+      an_order = v >= 0 && std::size_t(v) < seen.size() && !seen[std::size_t(v)];
       if (an_order) seen[std::size_t(v)] = true;
     }
     if (!an_order)

@@ -27,7 +27,8 @@ class Sparse_spd_solver {
   using Matrix = Eigen::SparseMatrix<double>;
   virtual ~Sparse_spd_solver() = default;
   /// factorises A (PCG: its preconditioner, and keeps a copy of A); throws
-  /// `Resizing_failure` if A is not positive definite. CHOLMOD eliminates
+  /// `Resizing_failure` if A is not positive definite or CHOLMOD cannot
+  /// analyse it (out of memory). CHOLMOD eliminates
   /// A's rows in `order` (a permutation of them) if it is not empty, else
   /// in its own order (AMD); the other back ends ignore it.
   virtual void compute(const Matrix& A, const std::vector<std::int32_t>& order) = 0;

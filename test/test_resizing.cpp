@@ -382,7 +382,7 @@ TEST_F(Barbell, KeptFactorisationsGiveTheFreshResultAndOnlyForTheirMatrix) {
 // from solvers built at once), and a solver given it gives the result of
 // one that made it; one made for another pattern is not taken. Any other
 // order of the vertices changes the rounding only; PCG ignores it.
-TEST_F(Barbell, TheVertexOrderIsTheMeshsAndAnyOrderGivesTheSameSolve) {
+TEST_F(Barbell, TheVertexOrderIsThePatternsAndAnyOrderGivesTheSameSolve) {
   const CAR::Protective_mesh& mesh = resizer->protective_mesh();
   auto solver = [&](CAR::Vertex_order order, double contrast = 1000,
                     const std::string& kept = "",
@@ -398,10 +398,10 @@ TEST_F(Barbell, TheVertexOrderIsTheMeshsAndAnyOrderGivesTheSameSolve) {
   std::vector<std::int32_t> reversed(n);
   for (std::size_t v = 0; v < n; ++v) reversed[v] = std::int32_t(n - 1 - v);
   std::vector<std::vector<std::int32_t>> bad(4, reversed);
-  bad[0][0] = bad[0][1];             // a vertex twice
-  bad[1][0] = std::int32_t(n);       // past the last
-  bad[2][0] = -1;                    // before the first
-  bad[3].pop_back();                 // one short
+  bad[0][0] = bad[0][1];        // a vertex twice
+  bad[1][0] = std::int32_t(n);  // past the last
+  bad[2][0] = -1;               // before the first
+  bad[3].pop_back();            // one short
   for (auto& order : bad) EXPECT_THROW(solver({order, 0}), std::invalid_argument);
   const auto pcg = CAR::Linear_solver::pcg;  // as the other back ends that order on their own
   const CAR::Resizing_solver ignoring = solver({reversed, 0}, 1000, "", pcg);
@@ -412,8 +412,7 @@ TEST_F(Barbell, TheVertexOrderIsTheMeshsAndAnyOrderGivesTheSameSolve) {
   const CAR::Resizing_solver fresh = solver({});
   const CAR::Vertex_order made = fresh.vertex_order();
   const std::vector<std::int32_t>& order = made.vertices;
-  if (order.empty()) GTEST_SKIP() << "CHOLMOD without METIS";
-  ASSERT_EQ(order.size(), n);
+  ASSERT_EQ(order.size(), n) << "no order: CHOLMOD without METIS?";
   std::vector<std::int32_t> sorted = order;
   std::sort(sorted.begin(), sorted.end());
   for (std::size_t v = 0; v < n; ++v) ASSERT_EQ(sorted[v], std::int32_t(v));

@@ -194,9 +194,9 @@ struct Solve_result {
 /// \ingroup PkgContentAwareResizing3Ref
 /// An order in which CHOLMOD eliminates a protective mesh's vertices, and
 /// the matrix pattern it was made for (`Resizing_solver::vertex_order()`):
-/// a solver on the mesh whose systems have that pattern (the same energy,
-/// a smoothness term or none, the same symmetry pairs) takes it instead of
-/// making its own.
+/// a solver on the mesh whose systems have that pattern (which the energy,
+/// whether there is a smoothness term and the symmetry pairs change, among
+/// others) takes it instead of making its own.
 struct Vertex_order {
   /// a permutation of the mesh vertices, in CHOLMOD's index type
   std::vector<std::int32_t> vertices;
@@ -283,8 +283,8 @@ class Resizing_solver {
   std::size_t precompute_iterations() const;
   /// the three factorisations as bytes, each with a hash of its matrix, for
   /// a later solver (`kept_factorisations`) of this build of the package;
-  /// empty unless the back end is `cholmod`. About 25 MB per axis at 47k
-  /// tetrahedra (bench/RESULTS.md, "Factorisations in the cache").
+  /// empty unless the back end is `cholmod`. About 18 MB per axis at 47k
+  /// tetrahedra (bench/RESULTS.md, "One vertex order per mesh").
   std::string factorisations() const;
   /// how many of the three systems took their factorisation from the
   /// constructor's `kept_factorisations`
@@ -293,11 +293,12 @@ class Resizing_solver {
   /// the constructor's, or METIS's nested dissection of the pattern the
   /// three systems share (their matrix at the mesh vertices, the symmetry
   /// pairs' couplings included), made if a factorisation needed one. Its
-  /// vertices are empty if none did (all were taken from
-  /// `kept_factorisations`), for the other back ends, and if METIS failed
-  /// (then CHOLMOD's AMD orders each system). Making it takes 71-82 ms at
-  /// 47.5k tetrahedra (bench/RESULTS.md, "One vertex order per mesh"): a
-  /// solver given it skips that.
+  /// vertices are empty if none was given for this pattern and none was
+  /// needed (all were taken from `kept_factorisations`), for the other back
+  /// ends, and if METIS failed (then CHOLMOD's AMD orders each system).
+  /// Making it took 71-82 ms for bunny00 Loop 1's 47.5k tetrahedra
+  /// (bench/RESULTS.md, "One vertex order per mesh"): a solver given it
+  /// skips that.
   const Vertex_order& vertex_order() const;
   /// whether this solver factorises and solves its three coordinate systems
   /// at once (`Solver_options::concurrent_axes`)
