@@ -268,7 +268,7 @@ struct Resizing_solver::Impl {
               for (std::size_t j : *b) couplings.emplace_back(int(i), int(j), 1.0);
     Sparse pattern(shared.rows(), shared.cols());
     pattern.setFromTriplets(couplings.begin(), couplings.end());
-    pattern += shared;  // a sparse sum keeps every entry, even one that sums to 0
+    pattern += shared.cwiseAbs();  // of one sign: no entry sums to 0
     return pattern;
   }
   // T(p) - q at rest: the term keeps a pair's asymmetry as it was (scaled
@@ -486,9 +486,10 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
   // The three systems are the shared matrix (and the symmetries' rows) at
   // their free unknowns: one order of the mesh vertices serves them all, and
   // the other solvers of this mesh whose matrices have the same pattern.
-  // METIS's made bunny00 Loop 1's factors (47.5k tets) 54 MB against AMD's
-  // 78 MB; it took 71-82 ms there, longer than the assembly beside which it
-  // is made (unless factorisations are kept: then only for one not taken).
+  // METIS's order made bunny00 Loop 1's factors (47.5k tets) 54 MB against
+  // AMD's 78 MB; it took 71-82 ms there, longer than the assembly beside
+  // which it is made (unless factorisations are kept: then only for one not
+  // taken).
   shared.makeCompressed();
   prepare_symmetries(symmetry_input);
   const bool ordered_by_cholmod = options.linear_solver == Linear_solver::cholmod;

@@ -28,9 +28,9 @@ class Sparse_spd_solver {
   virtual ~Sparse_spd_solver() = default;
   /// factorises A (PCG: its preconditioner, and keeps a copy of A); throws
   /// `Resizing_failure` if A is not positive definite or CHOLMOD cannot
-  /// analyse it (out of memory). CHOLMOD eliminates
-  /// A's rows in `order` (a permutation of them) if it is not empty, else
-  /// in its own order (AMD); the other back ends ignore it.
+  /// analyse it (out of memory). CHOLMOD eliminates A's rows in `order` (a
+  /// permutation of them) if it is not empty, else in its own order (AMD);
+  /// the other back ends ignore it.
   virtual void compute(const Matrix& A, const std::vector<std::int32_t>& order) = 0;
   /// x with A x = b, iterations from `guess` (the direct solvers ignore it);
   /// throws `Resizing_failure` if PCG does not converge
