@@ -495,7 +495,7 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
   const bool ordered_by_cholmod = options.linear_solver == Linear_solver::cholmod;
   const Sparse coupled =
       ordered_by_cholmod && !symmetries.empty() ? with_symmetry_couplings(shared) : Sparse();
-  const Sparse& pattern = symmetries.empty() ? shared : coupled;
+  const Sparse& pattern = coupled.rows() > 0 ? coupled : shared;
   if (!ordered_by_cholmod) {
     vertex_order = {};
   } else if (const std::uint64_t hash = matrix_hash(pattern, false); vertex_order.pattern != hash) {
