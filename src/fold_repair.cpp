@@ -49,28 +49,44 @@ Linear_det det_of_vertex(const Protective_mesh& mesh, const std::vector<Vec3>& x
   return d;
 }
 
-class Fold_repairer {
- public:
-  Fold_repairer(const Protective_mesh& mesh, std::vector<Vec3>& x, const Fold_repair_options& o)
-      : m_mesh(mesh), m_x(x), m_options(o),
-        m_incident(internal::vertex_tetrahedra(mesh.tets, mesh.points.size())),
-        m_rest_volume(mesh.tets.size()), m_in_set(mesh.points.size(), false) {
-    double rest = 0, deformed = 0;
-    for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
-      const auto& q = mesh.tets[t];
-      m_rest_volume[t] = signed_volume(mesh.points[q[0]], mesh.points[q[1]], mesh.points[q[2]],
-                                       mesh.points[q[3]]);
-      rest += m_rest_volume[t];
-      deformed += volume(t);  // the box's volume, folds or not
+// what the repairs of one mesh share
+struct Mesh_volumes {
+  explicit Mesh_volumes(const Protective_mesh& m)
+      : mesh(m), incident(internal::vertex_tetrahedra(m.tets, m.points.size())),
+        rest_volume(m.tets.size()) {
+    for (std::size_t t = 0; t < m.tets.size(); ++t) {
+      const auto& q = m.tets[t];
+      rest_volume[t] = signed_volume(m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]);
+      total_rest_volume += rest_volume[t];
     }
-    m_floor = o.det_floor * deformed / rest;
+  }
+  const Protective_mesh& mesh;
+  internal::Vertex_tetrahedra incident;
+  std::vector<double> rest_volume;
+  double total_rest_volume = 0;
+};
+
+// One repair of `x`
+class Repair {
+ public:
+  Repair(const Mesh_volumes& data, std::vector<Vec3>& x, const Fold_repair_options& o)
+      : m_mesh(data.mesh), m_x(x), m_options(o), m_incident(data.incident),
+        m_rest_volume(data.rest_volume), m_in_set(data.mesh.points.size(), false) {
+    double deformed = 0;
+    for (std::size_t t = 0; t < m_mesh.tets.size(); ++t)
+      deformed += volume(t);  // the box's volume, folds or not
+    m_floor = o.det_floor * deformed / data.total_rest_volume;
   }
 
-  /// the tetrahedra with det J <= 0 (or not a number)
-  std::vector<std::size_t> inverted() const {
+  /// the tetrahedra with det J <= 0 (or not a number), and the smallest det J
+  std::vector<std::size_t> inverted(double& lowest) const {
     std::vector<std::size_t> out;
-    for (std::size_t t = 0; t < m_mesh.tets.size(); ++t)
-      if (!(det(t) > 0)) out.push_back(t);
+    lowest = std::numeric_limits<double>::infinity();
+    for (std::size_t t = 0; t < m_mesh.tets.size(); ++t) {
+      const double d = det(t);
+      lowest = std::min(lowest, d);
+      if (!(d > 0)) out.push_back(t);
+    }
     return out;
   }
 
@@ -98,16 +114,22 @@ class Fold_repairer {
       // below the floor (up to two rings beyond the set)
       std::vector<std::size_t> grown = m_set;
       std::vector<bool> in_grown = m_in_set;
+      // a vertex's neighbours are added once: at its second visit all of
+      // them are in already (in the order of its first, which sets the sweeps')
+      std::vector<bool> expanded(m_in_set.size(), false);
       for (std::size_t v : m_set)
         for (const auto& [t, k] : incident(v))
           if (!(det(t) >= m_floor))
-            for (std::size_t w : m_mesh.tets[t])
+            for (std::size_t w : m_mesh.tets[t]) {
+              if (expanded[w]) continue;
+              expanded[w] = true;
               for (const auto& [u, slot] : incident(w))
                 for (std::size_t z : m_mesh.tets[u])
                   if (!in_grown[z]) {
                     in_grown[z] = true;
                     grown.push_back(z);
                   }
+            }
       if (grown.size() > m_options.max_vertices) break;
       m_set = std::move(grown);
       m_in_set = std::move(in_grown);
@@ -209,8 +231,8 @@ class Fold_repairer {
   const Protective_mesh& m_mesh;
   std::vector<Vec3>& m_x;
   Fold_repair_options m_options;
-  internal::Vertex_tetrahedra m_incident;
-  std::vector<double> m_rest_volume;
+  const internal::Vertex_tetrahedra& m_incident;
+  const std::vector<double>& m_rest_volume;
   double m_floor = 0;
   std::vector<bool> m_in_set;
   std::vector<std::size_t> m_set;
@@ -218,26 +240,40 @@ class Fold_repairer {
 
 }  // namespace
 
+struct Fold_repairer::Mesh_data : Mesh_volumes {
+  using Mesh_volumes::Mesh_volumes;
+};
+
 Fold_repair_result repair_folds(const Protective_mesh& mesh, std::vector<Vec3>& positions,
                                 const Fold_repair_options& options) {
-  if (positions.size() != mesh.points.size())
+  return Fold_repairer(mesh).repair(positions, options);
+}
+
+Fold_repairer::Fold_repairer(const Protective_mesh& mesh)
+    : m_mesh(std::make_shared<const Mesh_data>(mesh)) {}
+
+Fold_repair_result Fold_repairer::repair(std::vector<Vec3>& positions,
+                                         const Fold_repair_options& options) const {
+  if (positions.size() != m_mesh->mesh.points.size())
     throw std::invalid_argument("repair_folds: one position per mesh vertex expected");
   Fold_repair_result result;
-  Fold_repairer repairer(mesh, positions, options);
-  const std::vector<std::size_t> bad = repairer.inverted();
+  Repair repair(*m_mesh, positions, options);
+  const std::vector<std::size_t> bad = repair.inverted(result.min_det_J);
   result.inverted_before = bad.size();
   if (bad.empty()) {
     result.repaired = true;
     return result;
   }
   const std::vector<Vec3> original = positions;
+  const double min_det_before = result.min_det_J;
   // the sweeps only look at the tetrahedra around the set: check them all
-  if (repairer.run(bad) && repairer.inverted().empty()) {
+  if (repair.run(bad) && repair.inverted(result.min_det_J).empty()) {
     for (std::size_t v = 0; v < positions.size(); ++v)
       result.moved_vertices += positions[v] != original[v];
     result.repaired = true;
   } else {
     positions = original;
+    result.min_det_J = min_det_before;
   }
   return result;
 }

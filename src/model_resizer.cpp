@@ -525,7 +525,8 @@ struct Model_resizer::Impl {
     // what the rebuild may change (the solver is only replaced on success)
     auto state = [this] {
       return std::tie(options, importance, region_targets, mesh_importance, extent_points,
-                      region_constraints, symmetry_constraints, symmetry_uses, timings);
+                      guarded_faces, region_constraints, symmetry_constraints, symmetry_uses,
+                      timings);
     };
     auto saved = std::apply([](const auto&... member) { return std::make_tuple(member...); },
                             state());
@@ -587,14 +588,21 @@ struct Model_resizer::Impl {
   // No tetrahedron need be inverted for a flip: a small unimportant part
   // inside one sheared tetrahedron turned 146 faces (random scene 21,
   // bench/RESULTS.md).
-  std::vector<std::array<std::size_t, 3>> guarded_faces() const {
-    std::vector<bool> targeted(points.size(), false);
-    for (const Region_target& target : region_targets)
-      for (std::size_t v : target.points) targeted[v] = true;
-    std::vector<std::array<std::size_t, 3>> guarded;
-    for (const auto& t : triangles)
-      if (!targeted[t[0]] && !targeted[t[1]] && !targeted[t[2]]) guarded.push_back(t);
-    return guarded;
+  std::vector<std::array<std::size_t, 3>> guarded_faces;
+
+  // what a target's solves share, whichever attempt makes them
+  struct Target {
+    Vec3 scale;
+    std::vector<Region_motion> motions;
+    Flipped_face_counter fold_check;  // against the naive scaling
+    Axis_box rest_extent;
+    // made at the first fold, for the target's later ones
+    mutable std::optional<Fold_repairer> fold_repairer;
+  };
+  Target target(const Vec3& scale) const {
+    return {scale, region_motions(scale),
+            Flipped_face_counter(naive_scaling(points, scale), guarded_faces),
+            extent_box(points)};
   }
   // A linear solve at full contrast turns over a few free tetrahedra beside
   // the stiff ones on fine meshes (bench/RESULTS.md, "Why the finer meshes
@@ -602,20 +610,20 @@ struct Model_resizer::Impl {
   // of a retry, whose lower contrast also protects less.
   // The repair moves vertices one at a time, which would break a mirrored
   // mesh's symmetry: there the retries stay.
-  void repair(Resizing_result& r) const {
+  void repair(Resizing_result& r, const Target& target) const {
     r.repaired_vertices = 0;
     const bool mirrored = std::any_of(mesh.mirror_vertex.begin(), mesh.mirror_vertex.end(),
                                       [](const auto& m) { return !m.empty(); });
     if (!options.repair_folds || r.mesh.inverted_tets == 0 || mirrored) return;
     const auto t0 = std::chrono::steady_clock::now();
-    const Fold_repair_result repair = repair_folds(mesh, r.mesh.positions);
+    if (!target.fold_repairer) target.fold_repairer.emplace(mesh);
+    const Fold_repair_result repair = target.fold_repairer->repair(r.mesh.positions);
     if (repair.repaired) {
       log("fold repair: " + std::to_string(repair.inverted_before) +
           " inverted tetrahedra put right by moving " + std::to_string(repair.moved_vertices) +
           " vertices");
       r.repaired_vertices = repair.moved_vertices;
-      const std::vector<double> dets = deformation_determinants(mesh, r.mesh.positions);
-      r.mesh.min_det_J = *std::min_element(dets.begin(), dets.end());
+      r.mesh.min_det_J = repair.min_det_J;
       r.mesh.inverted_tets = 0;
     }
     r.mesh.solve_seconds += seconds_since(t0);
@@ -624,7 +632,7 @@ struct Model_resizer::Impl {
     return r.mesh.inverted_tets > 0 || r.flipped_faces > 0;
   }
   /// `last_valid`: the last fold-free solve, if a later one folded
-  Resizing_result solve_to_extent(const Resizing_solver& solver, const Vec3& scale,
+  Resizing_result solve_to_extent(const Resizing_solver& solver, const Target& target,
                                   std::optional<Resizing_result>& last_valid) const;
   /// the solver of `attempt` (0: the first), with its kept factorisation
   std::unique_ptr<Resizing_solver> make_solver(const Solver_options& s, double contrast,
@@ -932,6 +940,9 @@ void Model_resizer::Impl::prepare_regions() {
   if (!region_targets.empty())
     for (std::size_t v = 0; v < points.size(); ++v)
       if (!targeted[v]) extent_points.push_back(v);
+  guarded_faces.clear();
+  for (const auto& t : triangles)
+    if (!targeted[t[0]] && !targeted[t[1]] && !targeted[t[2]]) guarded_faces.push_back(t);
   for (const Region_target& target : region_targets) {
     Region_constraint k;
     std::vector<bool> in_region(points.size(), false);
@@ -1130,14 +1141,10 @@ std::vector<Vec3> Model_resizer::carry(const std::vector<Vec3>& points,
 // barbell's free space (its left sphere grown by 1.1); if every retry folds
 // too, that solve is the result, its extent met as closely as it could be.
 Resizing_result Model_resizer::Impl::solve_to_extent(
-    const Resizing_solver& solver, const Vec3& scale,
+    const Resizing_solver& solver, const Target& target,
     std::optional<Resizing_result>& last_valid) const {
-  const std::vector<Region_motion> motions = region_motions(scale);
-  // for the fold-over guard, once per target: prepared for every solve, they
-  // took the barbell's re-solves from 1.0-1.2 to 2.0-3.0 ms on 47k tets
-  const std::vector<Vec3> naive = naive_scaling(points, scale);
-  const auto guarded = guarded_faces();
-  const Axis_box rest_extent = extent_box(points);
+  const Vec3& scale = target.scale;
+  const Axis_box& rest_extent = target.rest_extent;
   Resizing_result r;
   double solve_seconds = 0;
   std::size_t linear_iterations = 0;
@@ -1161,9 +1168,10 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
   auto solve_at = [&](const Vec3& box_scale, Kind kind, const std::optional<Sample>& previous,
                       Vec3& next) {
     r.mesh = kind == Kind::rescale ? solver.rescaled(*iterated, box_scale)
-                                   : solver.solve(box_scale, motions, kind == Kind::first_step);
+                                   : solver.solve(box_scale, target.motions,
+                                                  kind == Kind::first_step);
     if (kind == Kind::full && is_iterated) iterated = r.mesh;  // rescaled as solved, unrepaired
-    repair(r);
+    repair(r, target);
     solve_seconds += r.mesh.solve_seconds;
     linear_iterations += r.mesh.linear_iterations;
     r.mesh.solve_seconds = solve_seconds;  // all the solves this target took
@@ -1172,7 +1180,7 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
     r.points = embedding.interpolate(mesh, r.mesh.positions);
     keep_flat_axes(r.points);
     r.interpolate_seconds = seconds_since(t0);
-    r.flipped_faces = flipped_faces(naive, r.points, guarded);
+    r.flipped_faces = target.fold_check.count(r.points);
     ++r.solves;
     r.box_scale = box_scale;
     const Axis_box got = extent_box(r.points);
@@ -1246,7 +1254,10 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
   const Impl& m = *m_impl;
   m.log("solve");
   std::optional<Resizing_result> fallback;
-  Resizing_result result = m.solve_to_extent(*m.solver, scale, fallback);
+  // for the fold-over guard, once per target: prepared for every solve, they
+  // took the barbell's re-solves from 1.0-1.2 to 2.0-3.0 ms on 47k tets
+  const Impl::Target target = m.target(scale);
+  Resizing_result result = m.solve_to_extent(*m.solver, target, fallback);
   result.contrast = m.options.contrast;
   if (fallback) fallback->contrast = m.options.contrast;
   for (int attempt = 1;
@@ -1265,7 +1276,7 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
     // fold-free, its extent missed: kept should the retries fold
     if (!Impl::folded(result)) fallback = result;
     std::optional<Resizing_result> attempt_fallback;
-    result = m.solve_to_extent(m.retry_solver(attempt), scale, attempt_fallback);
+    result = m.solve_to_extent(m.retry_solver(attempt), target, attempt_fallback);
     result.solves += solves;
     result.mesh.solve_seconds += seconds;
     result.mesh.linear_iterations += linear_iterations;

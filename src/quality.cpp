@@ -3,15 +3,12 @@
 #include <CGAL/Content_aware_resizing_3/internal/eigen_conversions.h>
 #include <CGAL/Content_aware_resizing_3/quality.h>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_reduce.h>
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 
 namespace CGAL {
 namespace Content_aware_resizing_3 {
@@ -72,23 +69,37 @@ Anisotropy_summary summarize_anisotropy(const std::vector<Vec3>& before,
   return s;
 }
 
+namespace {
+// twice the area times the unit normal of `f` in `p`
+Eigen::Vector3d face_normal(const std::vector<Vec3>& p, const std::array<std::size_t, 3>& f) {
+  return (vec(p[f[1]]) - vec(p[f[0]])).cross(vec(p[f[2]]) - vec(p[f[0]]));
+}
+}  // namespace
+
 std::size_t flipped_faces(const std::vector<Vec3>& reference, const std::vector<Vec3>& after,
                           const std::vector<std::array<std::size_t, 3>>& triangles) {
-  // the fold check of every solve of a target: 2 ms on one core for
-  // bunny00 Loop 1's 302k faces, 9 times per target that retries
-  return tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, triangles.size(), 4096), std::size_t(0),
-      [&](const tbb::blocked_range<std::size_t>& range, std::size_t flipped) {
-        for (std::size_t t = range.begin(); t != range.end(); ++t) {
-          const auto& f = triangles[t];
-          auto normal = [&](const std::vector<Vec3>& p) {
-            return (vec(p[f[1]]) - vec(p[f[0]])).cross(vec(p[f[2]]) - vec(p[f[0]]));
-          };
-          if (normal(reference).dot(normal(after)) < 0) ++flipped;
-        }
-        return flipped;
-      },
-      std::plus<>());
+  return Flipped_face_counter(reference, triangles).count(after);
+}
+
+// Both loops are sequential: a re-solve's fold checks read the points the
+// interpolation has just written on both cores, and took longer in parallel
+// (bunny00 Loop 1: 64 -> 57 ms a re-solve, bench/RESULTS.md)
+Flipped_face_counter::Flipped_face_counter(
+    const std::vector<Vec3>& reference, const std::vector<std::array<std::size_t, 3>>& triangles)
+    : m_triangles(&triangles), m_reference_normals(triangles.size()) {
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const Eigen::Vector3d n = face_normal(reference, triangles[t]);
+    m_reference_normals[t] = {n(0), n(1), n(2)};
+  }
+}
+
+std::size_t Flipped_face_counter::count(const std::vector<Vec3>& after) const {
+  // the reference's normals read in order, the points of `after` gathered:
+  // half the scattered reads of comparing two deformations' normals
+  std::size_t flipped = 0;
+  for (std::size_t t = 0; t < m_triangles->size(); ++t)
+    if (vec(m_reference_normals[t]).dot(face_normal(after, (*m_triangles)[t])) < 0) ++flipped;
+  return flipped;
 }
 
 Vec3 extent_error(const std::vector<Vec3>& after, const Axis_box& target) {

@@ -185,6 +185,44 @@ TEST_F(Cube_mesh, AFoldFreeDeformationIsNotTouched) {
   EXPECT_THROW(CAR::repair_folds(*mesh, too_few), std::invalid_argument);
 }
 
+// A repairer made once serves every deformation of its mesh as a fresh
+// repair_folds() does, to the bit, and reports the smallest det J it leaves
+// (of the input where it gives up).
+TEST_F(Cube_mesh, OneRepairerRepairsManyDeformationsAsFreshRepairsDo) {
+  const CAR::Fold_repairer repairer(*mesh);
+  const auto smallest_det = [](const std::vector<CAR::Vec3>& x) {
+    const auto dets = CAR::deformation_determinants(*mesh, x);
+    return *std::min_element(dets.begin(), dets.end());
+  };
+  const auto [v, w] = interior_vertex_and_neighbour({0.5, 0.5, 0.5});
+  const auto [u, z] = interior_vertex_and_neighbour({0.3, 0.6, 0.4});
+  for (double push : {1.3, 1.6, 2.0}) {
+    std::vector<CAR::Vec3> x = scaled();
+    for (int c = 0; c < 3; ++c) {
+      x[v][c] += push * (x[w][c] - x[v][c]);
+      x[u][c] += push * (x[z][c] - x[u][c]);
+    }
+    ASSERT_GT(inverted(x), 0u);
+    std::vector<CAR::Vec3> fresh = x;
+    const CAR::Fold_repair_result expected = CAR::repair_folds(*mesh, fresh);
+    const CAR::Fold_repair_result r = repairer.repair(x);
+    EXPECT_EQ(x, fresh) << "push " << push;
+    EXPECT_EQ(r.repaired, expected.repaired);
+    EXPECT_EQ(r.inverted_before, expected.inverted_before);
+    EXPECT_EQ(r.moved_vertices, expected.moved_vertices);
+    EXPECT_TRUE(r.repaired) << "push " << push;
+    EXPECT_EQ(r.min_det_J, smallest_det(x));
+    EXPECT_GT(r.min_det_J, 0);
+  }
+  std::vector<CAR::Vec3> mirrored = scaled();  // beyond repair, as above
+  for (CAR::Vec3& p : mirrored) p[0] = 1.5 - p[0];
+  const CAR::Fold_repair_result r = repairer.repair(mirrored);
+  EXPECT_FALSE(r.repaired);
+  EXPECT_EQ(r.min_det_J, smallest_det(mirrored));
+  std::vector<CAR::Vec3> untouched = scaled();
+  EXPECT_EQ(repairer.repair(untouched).min_det_J, smallest_det(untouched));
+}
+
 // In the resizer: where a repair acts, the result is fold-free and the same
 // solves without it fail or end elsewhere; where none acts, the result is
 // the same to the bit. (The repairs are told through the log: a repaired

@@ -232,6 +232,31 @@ TEST(Quality, AnisotropyOfKnownMaps) {
   EXPECT_EQ(CAR::flipped_faces(stretched, mirrored, faces.triangles), expected);
 }
 
+// One counter against the naive scaling, many deformations: each count is
+// the one-shot check's (which it implements), down to faces turned exactly
+// half-way; and the triangles it was given are the ones it counts.
+TEST(Quality, AFlippedFaceCounterCountsAsTheOneShotCheck) {
+  const CAR::Polygon_soup sphere = CAR::make_icosphere({0, 0, 0}, 1, 2);
+  const auto triangles = CAR::triangulate_polygons(sphere).triangles;
+  const auto reference = CAR::naive_scaling(sphere.points, {1.5, 1, 1.2});
+  const CAR::Flipped_face_counter counter(reference, triangles);
+  std::size_t some_flipped = 0;
+  for (double angle : {0.0, 0.4, 1.2, M_PI / 2, 2.0, M_PI}) {
+    // the reference turned about z: faces whose normal turns past 90 degrees flip
+    std::vector<CAR::Vec3> turned = reference;
+    for (auto& p : turned)
+      p = {std::cos(angle) * p[0] - std::sin(angle) * p[1],
+           std::sin(angle) * p[0] + std::cos(angle) * p[1], p[2]};
+    const std::size_t expected = CAR::flipped_faces(reference, turned, triangles);
+    EXPECT_EQ(counter.count(turned), expected) << "angle " << angle;
+    if (angle > 2) EXPECT_GT(expected, 0u);
+    some_flipped += expected;
+  }
+  EXPECT_GT(some_flipped, 0u);
+  const std::vector<std::array<std::size_t, 3>> none;
+  EXPECT_EQ(CAR::Flipped_face_counter(reference, none).count(reference), 0u);
+}
+
 TEST(Quality, PartShapeErrorIsZeroForSimilaritiesOnly) {
   const CAR::Polygon_soup sphere = CAR::make_icosphere({0, 0, 0}, 1, 2);
   std::vector<std::size_t> all(sphere.points.size());

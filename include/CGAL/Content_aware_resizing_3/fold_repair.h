@@ -12,6 +12,7 @@
 #include <CGAL/Content_aware_resizing_3/protective_mesh.h>
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 namespace CGAL {
@@ -41,6 +42,8 @@ struct Fold_repair_result {
   std::size_t inverted_before = 0;  ///< tetrahedra with det J <= 0 (or not a number) on entry
   std::size_t moved_vertices = 0;   ///< vertices moved (0 if none was inverted or it gave up)
   bool repaired = false;            ///< whether no tetrahedron is inverted on return
+  /// the smallest det J on return (of the positions as given if it gave up)
+  double min_det_J = 0;
 };
 
 /// \ingroup PkgContentAwareResizing3Ref
@@ -63,6 +66,23 @@ struct Fold_repair_result {
 /// @pre `positions.size() == mesh.points.size()`
 Fold_repair_result repair_folds(const Protective_mesh& mesh, std::vector<Vec3>& positions,
                                 const Fold_repair_options& options = {});
+
+/// \ingroup PkgContentAwareResizing3Ref
+/// `repair_folds()` of many deformations of one mesh, which must outlive it:
+/// what depends on the mesh alone (the tetrahedra around each vertex, their
+/// rest volumes) is computed once, not for every solve of a target.
+class Fold_repairer {
+ public:
+  /// gathers the tetrahedra around each vertex of `mesh` and their rest volumes
+  explicit Fold_repairer(const Protective_mesh& mesh);
+  /// `repair_folds(mesh, positions, options)`
+  Fold_repair_result repair(std::vector<Vec3>& positions,
+                            const Fold_repair_options& options = {}) const;
+
+ private:
+  struct Mesh_data;
+  std::shared_ptr<const Mesh_data> m_mesh;
+};
 
 }  // namespace Content_aware_resizing_3
 }  // namespace CGAL

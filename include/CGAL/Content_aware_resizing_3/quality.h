@@ -52,6 +52,23 @@ std::size_t flipped_faces(const std::vector<Vec3>& reference, const std::vector<
                           const std::vector<std::array<std::size_t, 3>>& triangles);
 
 /// \ingroup PkgContentAwareResizing3Ref
+/// `flipped_faces()` of many deformations against one reference, whose
+/// normals it computes once: the fold check of every solve of a target.
+/// `triangles` must outlive it.
+class Flipped_face_counter {
+ public:
+  /// computes the normals of `triangles` in `reference`
+  Flipped_face_counter(const std::vector<Vec3>& reference,
+                       const std::vector<std::array<std::size_t, 3>>& triangles);
+  /// the triangles whose normal in `after` is opposite to the reference's
+  std::size_t count(const std::vector<Vec3>& after) const;
+
+ private:
+  const std::vector<std::array<std::size_t, 3>>* m_triangles;
+  std::vector<Vec3> m_reference_normals;  // by triangle
+};
+
+/// \ingroup PkgContentAwareResizing3Ref
 /// per axis, |extent after - extent of target| / extent of target
 Vec3 extent_error(const std::vector<Vec3>& after, const Axis_box& target);
 
