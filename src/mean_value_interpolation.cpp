@@ -14,7 +14,6 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
-#include <tuple>
 
 namespace CGAL {
 namespace Content_aware_resizing_3 {
@@ -148,28 +147,34 @@ Closed_components closed_components(const std::vector<Vec3>& points,
   }
   const std::size_t n_components = result.component_is_closed.size();
 
-  // Every directed edge as (smaller vertex, larger vertex, reversed): after
-  // sorting, a closed component has each undirected edge exactly twice, once
-  // in each direction.
-  std::vector<std::tuple<std::size_t, std::size_t, bool>> edges;
-  edges.reserve(3 * n);
-  for (const auto& t : triangles) {
-    if (is_degenerate(t)) continue;
-    for (int k = 0; k < 3; ++k) {
-      const std::size_t a = t[k], b = t[(k + 1) % 3];
-      edges.emplace_back(std::min(a, b), std::max(a, b), b < a);
+  // Every directed edge as (larger vertex, reversed), bucketed by its smaller
+  // vertex: a closed component has each undirected edge exactly twice, once
+  // in each direction. Buckets, not a sort of all edges (45 of bunny00 Loop
+  // 1's 300 ms transfer).
+  std::vector<std::size_t> first(points.size() + 1, 0);
+  for (const auto& t : triangles)
+    if (!is_degenerate(t))
+      for (int k = 0; k < 3; ++k) ++first[std::min(t[k], t[(k + 1) % 3]) + 1];
+  std::partial_sum(first.begin(), first.end(), first.begin());
+  std::vector<std::pair<std::size_t, bool>> edges(first.back());
+  std::vector<std::size_t> filled(first.begin(), first.end() - 1);
+  for (const auto& t : triangles)
+    if (!is_degenerate(t))
+      for (int k = 0; k < 3; ++k) {
+        const std::size_t a = t[k], b = t[(k + 1) % 3];
+        edges[filled[std::min(a, b)]++] = {std::max(a, b), b < a};
+      }
+  for (std::size_t v = 0; v < points.size(); ++v) {
+    const auto begin = edges.begin() + std::ptrdiff_t(first[v]);
+    const auto end = edges.begin() + std::ptrdiff_t(first[v + 1]);
+    std::sort(begin, end);  // a vertex's few edges
+    for (auto i = begin; i != end;) {
+      auto j = i + 1;
+      while (j != end && j->first == i->first) ++j;
+      if (j - i != 2 || i->second == (i + 1)->second)
+        result.component_is_closed[component_of_root[find_root(parent, v)]] = false;
+      i = j;
     }
-  }
-  std::sort(edges.begin(), edges.end());
-  for (std::size_t i = 0; i < edges.size();) {
-    std::size_t j = i + 1;
-    while (j < edges.size() && std::get<0>(edges[j]) == std::get<0>(edges[i]) &&
-           std::get<1>(edges[j]) == std::get<1>(edges[i]))
-      ++j;
-    if (j - i != 2 || std::get<2>(edges[i]) == std::get<2>(edges[i + 1]))
-      result.component_is_closed[component_of_root[find_root(parent, std::get<0>(edges[i]))]] =
-          false;
-    i = j;
   }
 
   // the orientation from the sign of the enclosed volume, summed about the
