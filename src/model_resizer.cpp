@@ -525,7 +525,7 @@ struct Model_resizer::Impl {
     // what the rebuild may change (the solver is only replaced on success)
     auto state = [this] {
       return std::tie(options, importance, region_targets, mesh_importance, extent_points,
-                      guarded_faces, region_constraints, symmetry_constraints, symmetry_uses,
+                      faces_off_regions, region_constraints, symmetry_constraints, symmetry_uses,
                       timings);
     };
     auto saved = std::apply([](const auto&... member) { return std::make_tuple(member...); },
@@ -588,7 +588,10 @@ struct Model_resizer::Impl {
   // No tetrahedron need be inverted for a flip: a small unimportant part
   // inside one sheared tetrahedron turned 146 faces (random scene 21,
   // bench/RESULTS.md).
-  std::vector<std::array<std::size_t, 3>> guarded_faces;
+  const std::vector<std::array<std::size_t, 3>>& guarded_faces() const {
+    return region_targets.empty() ? triangles : faces_off_regions;
+  }
+  std::vector<std::array<std::size_t, 3>> faces_off_regions;  // with region targets only
 
   // what a target's solves share, whichever attempt makes them
   struct Target {
@@ -601,7 +604,7 @@ struct Model_resizer::Impl {
   };
   Target target(const Vec3& scale) const {
     return {scale, region_motions(scale),
-            Flipped_face_counter(naive_scaling(points, scale), guarded_faces),
+            Flipped_face_counter(naive_scaling(points, scale), guarded_faces()),
             extent_box(points)};
   }
   // A linear solve at full contrast turns over a few free tetrahedra beside
@@ -937,12 +940,13 @@ void Model_resizer::Impl::prepare_regions() {
   for (const Region_target& target : region_targets)
     for (std::size_t v : target.points) targeted[v] = true;
   extent_points.clear();
-  if (!region_targets.empty())
+  faces_off_regions.clear();
+  if (!region_targets.empty()) {
     for (std::size_t v = 0; v < points.size(); ++v)
       if (!targeted[v]) extent_points.push_back(v);
-  guarded_faces.clear();
-  for (const auto& t : triangles)
-    if (!targeted[t[0]] && !targeted[t[1]] && !targeted[t[2]]) guarded_faces.push_back(t);
+    for (const auto& t : triangles)
+      if (!targeted[t[0]] && !targeted[t[1]] && !targeted[t[2]]) faces_off_regions.push_back(t);
+  }
   for (const Region_target& target : region_targets) {
     Region_constraint k;
     std::vector<bool> in_region(points.size(), false);
