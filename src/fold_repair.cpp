@@ -56,7 +56,8 @@ struct Mesh_volumes {
         rest_volume(m.tets.size()) {
     for (std::size_t t = 0; t < m.tets.size(); ++t) {
       const auto& q = m.tets[t];
-      rest_volume[t] = signed_volume(m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]);
+      rest_volume[t] =
+          signed_volume(m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]);
       total_rest_volume += rest_volume[t];
     }
   }
@@ -78,13 +79,14 @@ class Repair {
     m_floor = o.det_floor * deformed / data.total_rest_volume;
   }
 
-  /// the tetrahedra with det J <= 0 (or not a number), and the smallest det J
+  /// the tetrahedra with det J <= 0 (or not a number), and the smallest det
+  /// J (NaN if one is not a number)
   std::vector<std::size_t> inverted(double& lowest) const {
     std::vector<std::size_t> out;
     lowest = std::numeric_limits<double>::infinity();
     for (std::size_t t = 0; t < m_mesh.tets.size(); ++t) {
       const double d = det(t);
-      lowest = std::min(lowest, d);
+      if (!std::isnan(lowest) && (std::isnan(d) || d < lowest)) lowest = d;
       if (!(d > 0)) out.push_back(t);
     }
     return out;
@@ -240,6 +242,8 @@ class Repair {
 
 }  // namespace
 
+// the header's opaque type: Repair, in the anonymous namespace, takes the
+// base, which needs no friendship
 struct Fold_repairer::Mesh_data : Mesh_volumes {
   using Mesh_volumes::Mesh_volumes;
 };
@@ -255,7 +259,7 @@ Fold_repairer::Fold_repairer(const Protective_mesh& mesh)
 Fold_repair_result Fold_repairer::repair(std::vector<Vec3>& positions,
                                          const Fold_repair_options& options) const {
   if (positions.size() != m_mesh->mesh.points.size())
-    throw std::invalid_argument("repair_folds: one position per mesh vertex expected");
+    throw std::invalid_argument("fold repair: one position per mesh vertex expected");
   Fold_repair_result result;
   Repair repair(*m_mesh, positions, options);
   const std::vector<std::size_t> bad = repair.inverted(result.min_det_J);

@@ -149,8 +149,8 @@ Closed_components closed_components(const std::vector<Vec3>& points,
 
   // Every directed edge as (larger vertex, reversed), bucketed by its smaller
   // vertex: a closed component has each undirected edge exactly twice, once
-  // in each direction. Buckets, not a sort of all edges (45 of bunny00 Loop
-  // 1's 300 ms transfer).
+  // in each direction. Buckets, not a sort of all edges: bunny00 Loop 1's
+  // transfer 0.266 -> 0.206 s (bench/RESULTS.md, "What a target's solves share").
   std::vector<std::size_t> first(points.size() + 1, 0);
   for (const auto& t : triangles)
     if (!is_degenerate(t))

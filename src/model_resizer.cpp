@@ -599,8 +599,6 @@ struct Model_resizer::Impl {
     std::vector<Region_motion> motions;
     Flipped_face_counter fold_check;  // against the naive scaling
     Axis_box rest_extent;
-    // made at the first fold, for the target's later ones
-    mutable std::optional<Fold_repairer> fold_repairer;
   };
   Target target(const Vec3& scale) const {
     return {scale, region_motions(scale),
@@ -613,14 +611,16 @@ struct Model_resizer::Impl {
   // of a retry, whose lower contrast also protects less.
   // The repair moves vertices one at a time, which would break a mirrored
   // mesh's symmetry: there the retries stay.
-  void repair(Resizing_result& r, const Target& target) const {
+  // made at the first fold, for every later one (the mesh does not change)
+  mutable std::optional<Fold_repairer> fold_repairer;
+  void repair(Resizing_result& r) const {
     r.repaired_vertices = 0;
     const bool mirrored = std::any_of(mesh.mirror_vertex.begin(), mesh.mirror_vertex.end(),
                                       [](const auto& m) { return !m.empty(); });
     if (!options.repair_folds || r.mesh.inverted_tets == 0 || mirrored) return;
     const auto t0 = std::chrono::steady_clock::now();
-    if (!target.fold_repairer) target.fold_repairer.emplace(mesh);
-    const Fold_repair_result repair = target.fold_repairer->repair(r.mesh.positions);
+    if (!fold_repairer) fold_repairer.emplace(mesh);
+    const Fold_repair_result repair = fold_repairer->repair(r.mesh.positions);
     if (repair.repaired) {
       log("fold repair: " + std::to_string(repair.inverted_before) +
           " inverted tetrahedra put right by moving " + std::to_string(repair.moved_vertices) +
@@ -1175,7 +1175,7 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
                                    : solver.solve(box_scale, target.motions,
                                                   kind == Kind::first_step);
     if (kind == Kind::full && is_iterated) iterated = r.mesh;  // rescaled as solved, unrepaired
-    repair(r, target);
+    repair(r);
     solve_seconds += r.mesh.solve_seconds;
     linear_iterations += r.mesh.linear_iterations;
     r.mesh.solve_seconds = solve_seconds;  // all the solves this target took
@@ -1258,8 +1258,8 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
   const Impl& m = *m_impl;
   m.log("solve");
   std::optional<Resizing_result> fallback;
-  // for the fold-over guard, once per target: prepared for every solve, they
-  // took the barbell's re-solves from 1.0-1.2 to 2.0-3.0 ms on 47k tets
+  // made once for every attempt's solves (bench/RESULTS.md, "What a
+  // target's solves share")
   const Impl::Target target = m.target(scale);
   Resizing_result result = m.solve_to_extent(*m.solver, target, fallback);
   result.contrast = m.options.contrast;

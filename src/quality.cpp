@@ -3,7 +3,6 @@
 #include <CGAL/Content_aware_resizing_3/internal/eigen_conversions.h>
 #include <CGAL/Content_aware_resizing_3/quality.h>
 
-
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 
@@ -15,6 +14,11 @@ namespace Content_aware_resizing_3 {
 namespace {
 using internal::vec;
 using internal::mat;
+
+// twice the area times the unit normal of `f` in `p`
+Eigen::Vector3d face_normal(const std::vector<Vec3>& p, const std::array<std::size_t, 3>& f) {
+  return (vec(p[f[1]]) - vec(p[f[0]])).cross(vec(p[f[2]]) - vec(p[f[0]]));
+}
 }  // namespace
 
 std::vector<Vec3> naive_scaling(const std::vector<Vec3>& points, const Vec3& scale) {
@@ -69,21 +73,14 @@ Anisotropy_summary summarize_anisotropy(const std::vector<Vec3>& before,
   return s;
 }
 
-namespace {
-// twice the area times the unit normal of `f` in `p`
-Eigen::Vector3d face_normal(const std::vector<Vec3>& p, const std::array<std::size_t, 3>& f) {
-  return (vec(p[f[1]]) - vec(p[f[0]])).cross(vec(p[f[2]]) - vec(p[f[0]]));
-}
-}  // namespace
-
 std::size_t flipped_faces(const std::vector<Vec3>& reference, const std::vector<Vec3>& after,
                           const std::vector<std::array<std::size_t, 3>>& triangles) {
   return Flipped_face_counter(reference, triangles).count(after);
 }
 
-// Both loops are sequential: a re-solve's fold checks read the points the
-// interpolation has just written on both cores, and took longer in parallel
-// (bunny00 Loop 1: 64 -> 57 ms a re-solve, bench/RESULTS.md)
+// Sequential: a re-solve's checks read the points the interpolation has
+// just written on both cores, and took longer on both (bunny00 Loop 1: 57
+// -> 64 ms a re-solve, bench/RESULTS.md); the normals are made once a target
 Flipped_face_counter::Flipped_face_counter(
     const std::vector<Vec3>& reference, const std::vector<std::array<std::size_t, 3>>& triangles)
     : m_triangles(&triangles), m_reference_normals(triangles.size()) {
@@ -97,7 +94,7 @@ std::size_t Flipped_face_counter::count(const std::vector<Vec3>& after) const {
   // the reference's normals read in order, the points of `after` gathered:
   // half the scattered reads of comparing two deformations' normals
   std::size_t flipped = 0;
-  for (std::size_t t = 0; t < m_triangles->size(); ++t)
+  for (std::size_t t = 0; t < m_reference_normals.size(); ++t)
     if (vec(m_reference_normals[t]).dot(face_normal(after, (*m_triangles)[t])) < 0) ++flipped;
   return flipped;
 }

@@ -186,8 +186,9 @@ TEST_F(Cube_mesh, AFoldFreeDeformationIsNotTouched) {
 }
 
 // A repairer made once serves every deformation of its mesh as a fresh
-// repair_folds() does, to the bit, and reports the smallest det J it leaves
-// (of the input where it gives up).
+// repair_folds() does, to the bit, also where the set must grow beyond the
+// inverted tetrahedra's vertices, and reports the smallest det J it leaves
+// (of the input where it gives up; NaN where a position is not a number).
 TEST_F(Cube_mesh, OneRepairerRepairsManyDeformationsAsFreshRepairsDo) {
   const CAR::Fold_repairer repairer(*mesh);
   const auto smallest_det = [](const std::vector<CAR::Vec3>& x) {
@@ -196,16 +197,29 @@ TEST_F(Cube_mesh, OneRepairerRepairsManyDeformationsAsFreshRepairsDo) {
   };
   const auto [v, w] = interior_vertex_and_neighbour({0.5, 0.5, 0.5});
   const auto [u, z] = interior_vertex_and_neighbour({0.3, 0.6, 0.4});
-  for (double push : {1.3, 1.6, 2.0}) {
+  bool grew = false;
+  // a floor above the mean det J, which the inverted tetrahedra's own
+  // vertices cannot lift their neighbours to: the set grows
+  CAR::Fold_repair_options high_floor;
+  high_floor.det_floor = 1.5;
+  for (const auto& [push, options] : {std::pair{1.3, CAR::Fold_repair_options{}},
+                                      {1.6, CAR::Fold_repair_options{}},
+                                      {2.0, CAR::Fold_repair_options{}}, {1.6, high_floor}}) {
     std::vector<CAR::Vec3> x = scaled();
     for (int c = 0; c < 3; ++c) {
       x[v][c] += push * (x[w][c] - x[v][c]);
       x[u][c] += push * (x[z][c] - x[u][c]);
     }
     ASSERT_GT(inverted(x), 0u);
+    // the vertices of the inverted tetrahedra: the set a repair starts from
+    std::set<std::size_t> start;
+    const auto dets = CAR::deformation_determinants(*mesh, x);
+    for (std::size_t t = 0; t < mesh->tets.size(); ++t)
+      if (!(dets[t] > 0)) start.insert(mesh->tets[t].begin(), mesh->tets[t].end());
+    const std::vector<CAR::Vec3> damaged = x;
     std::vector<CAR::Vec3> fresh = x;
-    const CAR::Fold_repair_result expected = CAR::repair_folds(*mesh, fresh);
-    const CAR::Fold_repair_result r = repairer.repair(x);
+    const CAR::Fold_repair_result expected = CAR::repair_folds(*mesh, fresh, options);
+    const CAR::Fold_repair_result r = repairer.repair(x, options);
     EXPECT_EQ(x, fresh) << "push " << push;
     EXPECT_EQ(r.repaired, expected.repaired);
     EXPECT_EQ(r.inverted_before, expected.inverted_before);
@@ -213,7 +227,9 @@ TEST_F(Cube_mesh, OneRepairerRepairsManyDeformationsAsFreshRepairsDo) {
     EXPECT_TRUE(r.repaired) << "push " << push;
     EXPECT_EQ(r.min_det_J, smallest_det(x));
     EXPECT_GT(r.min_det_J, 0);
+    for (std::size_t k = 0; k < x.size(); ++k) grew |= x[k] != damaged[k] && !start.count(k);
   }
+  EXPECT_TRUE(grew) << "no push made the set grow: the rings are not exercised";
   std::vector<CAR::Vec3> mirrored = scaled();  // beyond repair, as above
   for (CAR::Vec3& p : mirrored) p[0] = 1.5 - p[0];
   const CAR::Fold_repair_result r = repairer.repair(mirrored);
@@ -221,6 +237,9 @@ TEST_F(Cube_mesh, OneRepairerRepairsManyDeformationsAsFreshRepairsDo) {
   EXPECT_EQ(r.min_det_J, smallest_det(mirrored));
   std::vector<CAR::Vec3> untouched = scaled();
   EXPECT_EQ(repairer.repair(untouched).min_det_J, smallest_det(untouched));
+  std::vector<CAR::Vec3> not_a_number = scaled();
+  not_a_number[v][0] = std::nan("");
+  EXPECT_TRUE(std::isnan(repairer.repair(not_a_number).min_det_J));
 }
 
 // In the resizer: where a repair acts, the result is fold-free and the same

@@ -233,26 +233,49 @@ TEST(Quality, AnisotropyOfKnownMaps) {
 }
 
 // One counter against the naive scaling, many deformations: each count is
-// the one-shot check's (which it implements), down to faces turned exactly
-// half-way; and the triangles it was given are the ones it counts.
-TEST(Quality, AFlippedFaceCounterCountsAsTheOneShotCheck) {
+// that of the normals compared directly, the triangles it counts are the
+// ones it was given, and the reference need not outlive it.
+TEST(Quality, AFlippedFaceCounterCountsTheTurnedFacesOfEveryDeformation) {
   const CAR::Polygon_soup sphere = CAR::make_icosphere({0, 0, 0}, 1, 2);
   const auto triangles = CAR::triangulate_polygons(sphere).triangles;
-  const auto reference = CAR::naive_scaling(sphere.points, {1.5, 1, 1.2});
-  const CAR::Flipped_face_counter counter(reference, triangles);
-  std::size_t some_flipped = 0;
-  for (double angle : {0.0, 0.4, 1.2, M_PI / 2, 2.0, M_PI}) {
-    // the reference turned about z: faces whose normal turns past 90 degrees flip
+  std::vector<std::array<std::size_t, 3>> every_other;
+  for (std::size_t t = 0; t < triangles.size(); t += 2) every_other.push_back(triangles[t]);
+  const CAR::Vec3 scale{1.5, 1, 1.2};
+  const auto reference = CAR::naive_scaling(sphere.points, scale);
+  const CAR::Flipped_face_counter counter(CAR::naive_scaling(sphere.points, scale), triangles);
+  const CAR::Flipped_face_counter half(reference, every_other);
+  const auto turned_faces = [&](const std::vector<CAR::Vec3>& after,
+                                const std::vector<std::array<std::size_t, 3>>& faces) {
+    const auto normal = [](const std::vector<CAR::Vec3>& p, const std::array<std::size_t, 3>& f) {
+      const auto &a = p[f[0]], &b = p[f[1]], &c = p[f[2]];
+      const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+      const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+      return std::array<double, 3>{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                                   u[0] * v[1] - u[1] * v[0]};
+    };
+    std::size_t turned = 0;
+    for (const auto& f : faces) {
+      const auto n = normal(reference, f), m = normal(after, f);
+      turned += n[0] * m[0] + n[1] * m[1] + n[2] * m[2] < 0;
+    }
+    return turned;
+  };
+  std::size_t some_turned = 0;
+  for (double angle : {0.0, 0.4, 1.2, 2.0, M_PI}) {
+    // the reference turned about z: the faces whose normal turns past 90 degrees
     std::vector<CAR::Vec3> turned = reference;
     for (auto& p : turned)
       p = {std::cos(angle) * p[0] - std::sin(angle) * p[1],
            std::sin(angle) * p[0] + std::cos(angle) * p[1], p[2]};
-    const std::size_t expected = CAR::flipped_faces(reference, turned, triangles);
+    const std::size_t expected = turned_faces(turned, triangles);
+    if (angle > 1.9) EXPECT_GT(expected, 0u) << "angle " << angle;
+    if (angle < 1) EXPECT_EQ(expected, 0u) << "angle " << angle;
     EXPECT_EQ(counter.count(turned), expected) << "angle " << angle;
-    if (angle > 2) EXPECT_GT(expected, 0u);
-    some_flipped += expected;
+    EXPECT_EQ(CAR::flipped_faces(reference, turned, triangles), expected) << "angle " << angle;
+    EXPECT_EQ(half.count(turned), turned_faces(turned, every_other)) << "angle " << angle;
+    some_turned += expected;
   }
-  EXPECT_GT(some_flipped, 0u);
+  EXPECT_GT(some_turned, 0u);
   const std::vector<std::array<std::size_t, 3>> none;
   EXPECT_EQ(CAR::Flipped_face_counter(reference, none).count(reference), 0u);
 }

@@ -42,7 +42,9 @@ struct Fold_repair_result {
   std::size_t inverted_before = 0;  ///< tetrahedra with det J <= 0 (or not a number) on entry
   std::size_t moved_vertices = 0;   ///< vertices moved (0 if none was inverted or it gave up)
   bool repaired = false;            ///< whether no tetrahedron is inverted on return
-  /// the smallest det J on return (of the positions as given if it gave up)
+  /// the smallest det J on return (of the positions as given if it gave
+  /// up): NaN if a det J is not a number, infinity for a mesh without
+  /// tetrahedra
   double min_det_J = 0;
 };
 
@@ -68,14 +70,19 @@ Fold_repair_result repair_folds(const Protective_mesh& mesh, std::vector<Vec3>& 
                                 const Fold_repair_options& options = {});
 
 /// \ingroup PkgContentAwareResizing3Ref
-/// `repair_folds()` of many deformations of one mesh, which must outlive it:
-/// what depends on the mesh alone (the tetrahedra around each vertex, their
-/// rest volumes) is computed once, not for every solve of a target.
+/// `repair_folds()` of many deformations of one mesh: what depends on the
+/// mesh alone (the tetrahedra around each vertex, their rest volumes) is
+/// gathered once. `mesh` must outlive the repairer and its copies, unchanged;
+/// copies share that data, and `repair()` may be called from several
+/// threads at once.
 class Fold_repairer {
  public:
   /// gathers the tetrahedra around each vertex of `mesh` and their rest volumes
   explicit Fold_repairer(const Protective_mesh& mesh);
+  /// not from a temporary: the repairer would keep a dangling reference
+  explicit Fold_repairer(Protective_mesh&& mesh) = delete;
   /// `repair_folds(mesh, positions, options)`
+  /// @pre `positions.size() == mesh.points.size()` (else `std::invalid_argument`)
   Fold_repair_result repair(std::vector<Vec3>& positions,
                             const Fold_repair_options& options = {}) const;
 

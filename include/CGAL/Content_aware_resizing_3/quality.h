@@ -52,15 +52,19 @@ std::size_t flipped_faces(const std::vector<Vec3>& reference, const std::vector<
                           const std::vector<std::array<std::size_t, 3>>& triangles);
 
 /// \ingroup PkgContentAwareResizing3Ref
-/// `flipped_faces()` of many deformations against one reference, whose
-/// normals it computes once: the fold check of every solve of a target.
-/// `triangles` must outlive it.
+/// `flipped_faces()` of many deformations against one reference, whose face
+/// normals it computes once (a resizer checks every solve of a target
+/// against the naive scaling). It keeps a pointer to `triangles`, which must
+/// outlive it unchanged; `reference` is not kept.
 class Flipped_face_counter {
  public:
   /// computes the normals of `triangles` in `reference`
   Flipped_face_counter(const std::vector<Vec3>& reference,
                        const std::vector<std::array<std::size_t, 3>>& triangles);
-  /// the triangles whose normal in `after` is opposite to the reference's
+  /// not from a temporary: the counter would keep a dangling pointer
+  Flipped_face_counter(const std::vector<Vec3>& reference,
+                       std::vector<std::array<std::size_t, 3>>&& triangles) = delete;
+  /// `flipped_faces(reference, after, triangles)`
   std::size_t count(const std::vector<Vec3>& after) const;
 
  private:
