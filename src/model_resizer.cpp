@@ -605,14 +605,14 @@ struct Model_resizer::Impl {
             Flipped_face_counter(naive_scaling(points, scale), guarded_faces()),
             extent_box(points)};
   }
+  // made at the first fold, for every later one (the mesh does not change)
+  mutable std::optional<Fold_repairer> fold_repairer;
   // A linear solve at full contrast turns over a few free tetrahedra beside
   // the stiff ones on fine meshes (bench/RESULTS.md, "Why the finer meshes
   // fold"); moving their vertices puts them right at a fraction of the cost
   // of a retry, whose lower contrast also protects less.
   // The repair moves vertices one at a time, which would break a mirrored
   // mesh's symmetry: there the retries stay.
-  // made at the first fold, for every later one (the mesh does not change)
-  mutable std::optional<Fold_repairer> fold_repairer;
   void repair(Resizing_result& r) const {
     r.repaired_vertices = 0;
     const bool mirrored = std::any_of(mesh.mirror_vertex.begin(), mesh.mirror_vertex.end(),
