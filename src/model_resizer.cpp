@@ -415,6 +415,8 @@ struct Model_resizer::Impl {
   Axis_box model_box;
   std::vector<Symmetry_relation> symmetries;  // snapped and closed under the mirrors
   Protective_mesh_options mesh_options;       // with the mirror axes
+  // set only while the resizer is built (build_mesh(), adopt()):
+  // `fold_repairer` refers to it
   Protective_mesh mesh;
   std::vector<std::array<std::int64_t, 4>> neighbors;
   // of the model's points and samples on its large faces, and of its points

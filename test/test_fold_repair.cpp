@@ -12,6 +12,7 @@
 #include <cmath>
 #include <iostream>
 #include <set>
+#include <utility>
 
 namespace CAR = CGAL::Content_aware_resizing_3;
 
@@ -239,13 +240,17 @@ TEST_F(Cube_mesh, OneRepairerRepairsManyDeformationsAsFreshRepairsDo) {
   EXPECT_EQ(repairer.repair(untouched).min_det_J, smallest_det(untouched));
   std::vector<CAR::Vec3> not_a_number = scaled();
   not_a_number[v][0] = std::nan("");
-  EXPECT_TRUE(std::isnan(repairer.repair(not_a_number).min_det_J));
+  const CAR::Fold_repair_result given_up = repairer.repair(not_a_number);
+  EXPECT_FALSE(given_up.repaired);
+  EXPECT_TRUE(std::isnan(given_up.min_det_J));
 }
 
-// In the resizer: where a repair acts, the result is fold-free and the same
-// solves without it fail or end elsewhere; where none acts, the result is
-// the same to the bit. (The repairs are told through the log: a repaired
-// correction step may be followed by solves that need none.)
+// In the resizer: where a repair acts, the result is fold-free, a fresh
+// resizer's to the bit (from the second repaired target on, this one repairs
+// with the repairer an earlier target made), and the same solves without it
+// fail or end elsewhere; where none acts, the
+// result is the same to the bit. (The repairs are told through the log: a
+// repaired correction step may be followed by solves that need none.)
 TEST(Fold_repair_in_resizing, ARepairReplacesAFailureAndChangesNothingElse) {
   Stiff_barbell barbell;
   std::size_t repairs = 0;
@@ -271,6 +276,7 @@ TEST(Fold_repair_in_resizing, ARepairReplacesAFailureAndChangesNothingElse) {
       continue;
     }
     ++repaired_targets;
+    EXPECT_EQ(barbell.resizer().resize(scale).points, r.points) << "not a fresh resizer's";
     try {
       EXPECT_NE(resizer.resize(scale).points, r.points);
     } catch (const CAR::Resizing_failure&) {  // the fold, unrepaired

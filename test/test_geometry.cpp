@@ -247,18 +247,20 @@ TEST(Quality, AFlippedFaceCounterCountsTheTurnedFacesOfEveryDeformation) {
   const auto turned_faces = [&](const std::vector<CAR::Vec3>& after,
                                 const std::vector<std::array<std::size_t, 3>>& faces) {
     const auto normal = [](const std::vector<CAR::Vec3>& p, const std::array<std::size_t, 3>& f) {
-      const auto &a = p[f[0]], &b = p[f[1]], &c = p[f[2]];
+      const CAR::Vec3& a = p[f[0]];
+      const CAR::Vec3& b = p[f[1]];
+      const CAR::Vec3& c = p[f[2]];
       const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
       const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
       return std::array<double, 3>{u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
                                    u[0] * v[1] - u[1] * v[0]};
     };
-    std::size_t turned = 0;
+    std::size_t count = 0;
     for (const auto& f : faces) {
       const auto n = normal(reference, f), m = normal(after, f);
-      turned += n[0] * m[0] + n[1] * m[1] + n[2] * m[2] < 0;
+      count += n[0] * m[0] + n[1] * m[1] + n[2] * m[2] < 0;
     }
-    return turned;
+    return count;
   };
   std::size_t some_turned = 0;
   for (double angle : {0.0, 0.4, 1.2, 2.0, M_PI}) {

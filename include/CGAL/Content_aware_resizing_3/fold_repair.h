@@ -65,7 +65,7 @@ struct Fold_repair_result {
 ///
 /// If the repair cannot make every tetrahedron positive within the limits
 /// of `options`, `positions` is left as it was and `repaired` is false.
-/// @pre `positions.size() == mesh.points.size()`
+/// @pre `positions.size() == mesh.points.size()` (else `std::invalid_argument`)
 Fold_repair_result repair_folds(const Protective_mesh& mesh, std::vector<Vec3>& positions,
                                 const Fold_repair_options& options = {});
 
@@ -74,13 +74,13 @@ Fold_repair_result repair_folds(const Protective_mesh& mesh, std::vector<Vec3>& 
 /// mesh alone (the tetrahedra around each vertex, their rest volumes) is
 /// gathered once. `mesh` must outlive the repairer and its copies, unchanged;
 /// copies share that data, and `repair()` may be called from several
-/// threads at once.
+/// threads at once on distinct `positions`.
 class Fold_repairer {
  public:
   /// gathers the tetrahedra around each vertex of `mesh` and their rest volumes
   explicit Fold_repairer(const Protective_mesh& mesh);
   /// not from a temporary: the repairer would keep a dangling reference
-  explicit Fold_repairer(Protective_mesh&& mesh) = delete;
+  explicit Fold_repairer(const Protective_mesh&& mesh) = delete;
   /// `repair_folds(mesh, positions, options)`
   /// @pre `positions.size() == mesh.points.size()` (else `std::invalid_argument`)
   Fold_repair_result repair(std::vector<Vec3>& positions,

@@ -63,7 +63,7 @@ class Flipped_face_counter {
                        const std::vector<std::array<std::size_t, 3>>& triangles);
   /// not from a temporary: the counter would keep a dangling pointer
   Flipped_face_counter(const std::vector<Vec3>& reference,
-                       std::vector<std::array<std::size_t, 3>>&& triangles) = delete;
+                       const std::vector<std::array<std::size_t, 3>>&& triangles) = delete;
   /// `flipped_faces(reference, after, triangles)`
   std::size_t count(const std::vector<Vec3>& after) const;
 
