@@ -147,7 +147,7 @@ Eigen::Vector3d embedded_position(const Embedded_point& e, const std::vector<Vec
 // keeps it: the bytes of its back end, and a hash of the matrix they factorise.
 struct Kept_factorisation {
   std::uint64_t matrix_hash = 0;
-  std::string_view factor;  // into the bytes read, or `factor_bytes()`
+  std::string_view factor;  // into the bytes read
 };
 
 constexpr char factorisations_magic[] = "Content_aware_resizing_3 factorisations 1";
@@ -163,21 +163,8 @@ std::uint64_t matrix_hash(const Sparse& A, bool with_values = true) {
   return hash.value();
 }
 
-// the bytes' hash follows them, so that a damaged factor is not taken
-std::string write_factorisations(const std::array<Kept_factorisation, 3>& kept) {
-  internal::Writer w;
-  w.text(factorisations_magic);
-  for (const Kept_factorisation& k : kept) {
-    w.value(k.matrix_hash);
-    w.text(k.factor);
-  }
-  internal::Hash64 hash;
-  hash.add(w.bytes().data(), w.bytes().size());
-  w.value(hash.value());
-  return w.take();
-}
-
-// what write_factorisations() wrote, viewed in `bytes`, or none for other bytes
+// what Resizing_solver::factorisations() wrote, viewed in `bytes`, or none
+// for other bytes
 std::array<Kept_factorisation, 3> read_factorisations(const std::string& bytes) {
   constexpr std::size_t checksum = sizeof(std::uint64_t);
   if (bytes.size() < checksum) return {};
@@ -895,15 +882,28 @@ bool Resizing_solver::solves_axes_at_once() const { return m_impl->axes_at_once;
 int Resizing_solver::factorisations_taken() const { return m_impl->factorisations_taken; }
 const Vertex_order& Resizing_solver::vertex_order() const { return m_impl->vertex_order; }
 
+// The magic, each axis's matrix hash and factor (as `Writer::text()`), and
+// the hash of all that, so that a damaged factor is not taken. The factors
+// are written in place, into bytes reserved once: through a string each
+// they were copied twice (bench/RESULTS.md, "Factorisations in the cache").
 std::string Resizing_solver::factorisations() const {
-  std::array<std::string, 3> factors;
-  std::array<Kept_factorisation, 3> kept;
-  for (int c = 0; c < 3; ++c) {
-    factors[c] = m_impl->axis[c].solver->factor_bytes();
-    if (factors[c].empty()) return {};
-    kept[c] = {m_impl->axis[c].matrix_hash, factors[c]};
+  std::size_t size = 2 * sizeof(std::uint64_t) + std::string_view(factorisations_magic).size();
+  for (const auto& s : m_impl->axis) {
+    const std::size_t factor = s.solver->factor_size();
+    if (factor == 0) return {};
+    size += 2 * sizeof(std::uint64_t) + factor;
   }
-  return write_factorisations(kept);
+  internal::Writer w;
+  w.reserve(size);
+  w.text(factorisations_magic);
+  for (const auto& s : m_impl->axis) {
+    w.value(s.matrix_hash);
+    if (!s.solver->write_factor(w)) return {};
+  }
+  internal::Hash64 hash;
+  hash.add(w.bytes().data(), w.bytes().size());
+  w.value(hash.value());
+  return w.take();
 }
 
 const char* Resizing_solver::factorization_name() const {

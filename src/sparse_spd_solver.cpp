@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <mutex>
+#include <stdexcept>
 #include <type_traits>
 
 namespace CGAL {
@@ -52,22 +53,39 @@ class Supernodal_llt : public Eigen::CholmodSupernodalLLT<Sparse_spd_solver::Mat
     return m_analysisIsOk;
   }
 
-  std::string factor_bytes() const {
+  // the factor, if it is one that adopt() takes
+  const cholmod_factor* keepable_factor() const {
     const cholmod_factor* L = m_cholmodFactor;
     if (!L || !m_factorizationIsOk || !L->is_super || !L->is_ll || L->itype != CHOLMOD_INT ||
         L->xtype != CHOLMOD_REAL || L->dtype != CHOLMOD_DOUBLE)
-      return {};
-    Writer w;
-    for (const std::size_t size : {L->n, L->nsuper, L->ssize, L->xsize, L->maxcsize, L->maxesize})
-      w.value(std::uint64_t(size));
+      return nullptr;
+    return L;
+  }
+  // The layout: six sizes, the ordering, six int arrays and the values,
+  // each array after its count (adopt() reads it back)
+  std::size_t factor_size() const {
+    const cholmod_factor* L = keepable_factor();
+    if (!L) return 0;
+    const std::size_t counted = 8 * 7, supernodes = L->nsuper + 1;
+    return 8 * 6 + 4 + counted + 4 * (2 * L->n + 3 * supernodes + L->ssize) + 8 * L->xsize;
+  }
+  bool write_factor(Writer& w) const {
+    const cholmod_factor* L = keepable_factor();
+    if (!L) return false;
+    const std::size_t size = factor_size(), start = w.bytes().size() + sizeof(std::uint64_t);
+    w.value(std::uint64_t(size));
+    for (const std::size_t n : {L->n, L->nsuper, L->ssize, L->xsize, L->maxcsize, L->maxesize})
+      w.value(std::uint64_t(n));
     w.value(std::int32_t(L->ordering));
     const std::size_t supernodes = L->nsuper + 1;
-    for (const auto& [array, size] : {std::pair{L->Perm, L->n}, {L->ColCount, L->n},
-                                      {L->super, supernodes}, {L->pi, supernodes},
-                                      {L->px, supernodes}, {L->s, L->ssize}})
-      w.array(static_cast<const int*>(array), size);
+    for (const auto& [array, n] : {std::pair{L->Perm, L->n}, {L->ColCount, L->n},
+                                   {L->super, supernodes}, {L->pi, supernodes},
+                                   {L->px, supernodes}, {L->s, L->ssize}})
+      w.array(static_cast<const int*>(array), n);
     w.array(static_cast<const double*>(L->x), L->xsize);
-    return w.take();
+    if (w.bytes().size() - start != size)
+      throw std::logic_error("write_factor: the layout and factor_size() disagree");
+    return true;
   }
 
   /// takes `bytes` as the factor of a matrix of `n` rows; false, changing
@@ -183,9 +201,13 @@ class Direct_solver final : public Sparse_spd_solver {
     return m_factor.solve(b);
   }
 #ifdef CAR3_HAS_CHOLMOD
-  std::string factor_bytes() const override {
-    if constexpr (keeps_factor) return m_factor.factor_bytes();
-    return {};
+  std::size_t factor_size() const override {
+    if constexpr (keeps_factor) return m_factor.factor_size();
+    return 0;
+  }
+  bool write_factor(Writer& out) const override {
+    if constexpr (keeps_factor) return m_factor.write_factor(out);
+    return false;
   }
   bool adopt(const Matrix& A, std::string_view bytes) override {
     if constexpr (keeps_factor) return m_factor.adopt(bytes, std::size_t(A.rows()));

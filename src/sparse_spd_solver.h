@@ -7,6 +7,7 @@
 #ifndef CAR3_SPARSE_SPD_SOLVER_H
 #define CAR3_SPARSE_SPD_SOLVER_H
 
+#include <CGAL/Content_aware_resizing_3/internal/bytes.h>
 #include <CGAL/Content_aware_resizing_3/resizing_solver.h>
 
 #include <Eigen/SparseCore>
@@ -41,10 +42,15 @@ class Sparse_spd_solver {
   }
   /// conjugate-gradient iterations of the last solve (0 for direct solvers)
   virtual std::size_t iterations() const { return 0; }
-  /// the factorisation as bytes that `adopt()` takes back (on this build),
-  /// or nothing if this back end keeps none (only CHOLMOD's does)
-  virtual std::string factor_bytes() const { return {}; }
-  /// takes `bytes` of `factor_bytes()` as the factorisation of A, which the
+  /// the size of the bytes of the factorisation that `write_factor()`
+  /// writes, 0 if this back end keeps none (only CHOLMOD's does)
+  virtual std::size_t factor_size() const { return 0; }
+  /// appends to `out` the factorisation's `factor_size()` bytes as
+  /// `Writer::text()` would (their count, then they), which `adopt()` takes
+  /// back (on this build); false, appending nothing, if it keeps none.
+  /// Written in place: a factor is tens of megabytes.
+  virtual bool write_factor(Writer& /*out*/) const { return false; }
+  /// takes the bytes `write_factor()` wrote as the factorisation of A, which the
   /// caller has checked they were made for; false, changing nothing, unless
   /// they are a valid factorisation of A's size
   virtual bool adopt(const Matrix& /*A*/, std::string_view /*bytes*/) { return false; }

@@ -96,6 +96,7 @@ class Writer {
     if (n) m_bytes.append(reinterpret_cast<const char*>(data), sizeof(T) * n);
   }
   void text(std::string_view s) { array(s.data(), s.size()); }
+  void reserve(std::size_t bytes) { m_bytes.reserve(bytes); }
   const std::string& bytes() const { return m_bytes; }
   std::string take() { return std::move(m_bytes); }
 
