@@ -50,9 +50,9 @@ class Sparse_spd_solver {
   /// back (on this build); false, appending nothing, if it keeps none.
   /// Written in place: a factor is tens of megabytes.
   virtual bool write_factor(Writer& /*out*/) const { return false; }
-  /// takes the bytes `write_factor()` wrote as the factorisation of A, which the
-  /// caller has checked they were made for; false, changing nothing, unless
-  /// they are a valid factorisation of A's size
+  /// takes the bytes `write_factor()` wrote after their count as the
+  /// factorisation of A, which the caller has checked they were made for;
+  /// false, changing nothing, unless they are a valid factorisation of A's size
   virtual bool adopt(const Matrix& /*A*/, std::string_view /*bytes*/) { return false; }
 };
 
