@@ -61,13 +61,16 @@ class Supernodal_llt : public Eigen::CholmodSupernodalLLT<Sparse_spd_solver::Mat
       return nullptr;
     return L;
   }
-  // The layout: six sizes, the ordering, six int arrays and the values,
-  // each array after its count (adopt() reads it back)
+  // The bytes of a factor of these sizes as write_factor() lays it out and
+  // adopt() reads it: six sizes, the ordering, six int arrays and the
+  // values, each array after its count
+  static std::uint64_t layout_size(std::uint64_t rows, std::uint64_t nsuper, std::uint64_t ssize,
+                                   std::uint64_t xsize) {
+    return 8 * 6 + 4 + 8 * 7 + 4 * (2 * rows + 3 * (nsuper + 1) + ssize) + 8 * xsize;
+  }
   std::size_t factor_size() const {
     const cholmod_factor* L = keepable_factor();
-    if (!L) return 0;
-    const std::size_t counted = 8 * 7, supernodes = L->nsuper + 1;
-    return 8 * 6 + 4 + counted + 4 * (2 * L->n + 3 * supernodes + L->ssize) + 8 * L->xsize;
+    return L ? std::size_t(layout_size(L->n, L->nsuper, L->ssize, L->xsize)) : 0;
   }
   bool write_factor(Writer& w) const {
     const cholmod_factor* L = keepable_factor();
@@ -98,10 +101,11 @@ class Supernodal_llt : public Eigen::CholmodSupernodalLLT<Sparse_spd_solver::Mat
     for (std::uint64_t* size : {&rows, &nsuper, &ssize, &xsize, &maxcsize, &maxesize})
       if (!in.value(*size)) return false;
     if (!in.value(ordering) || rows != n) return false;
-    // the arrays must fit in the bytes before anything is allocated for them
+    // the arrays must fill the bytes (exactly: the read ends at their end)
+    // before anything is allocated for them
     for (const std::uint64_t size : {rows, nsuper, ssize, xsize})
       if (size > bytes.size()) return false;
-    if (4 * (2 * rows + 3 * (nsuper + 1) + ssize) + 8 * xsize > bytes.size()) return false;
+    if (layout_size(rows, nsuper, ssize, xsize) != bytes.size()) return false;
     cholmod_factor* L = cholmod_allocate_factor(n, &cholmod());
     if (!L) return false;
     L->nsuper = nsuper;
