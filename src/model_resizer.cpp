@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -27,6 +28,31 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// The change of a scale that makes the span of `base + change * slope` (a
+// value per point) `wanted`; none if the span grows by less than
+// `least_slope` per unit there (a model too stiff to follow the box). The
+// span is the largest of affine functions of the change minus the smallest,
+// convex and piecewise linear, so Newton's method reaches its root once on
+// the root's piece (bench/RESULTS.md, "Newton steps for the box").
+std::optional<double> span_change(const std::vector<double>& base, const std::vector<double>& slope,
+                                  double wanted, double least_slope, double close_enough) {
+  double change = 0;
+  for (int step = 0; step < 32; ++step) {
+    double high = -std::numeric_limits<double>::infinity(), low = -high;
+    double high_slope = 0, low_slope = 0;
+    for (std::size_t i = 0; i < base.size(); ++i) {
+      const double x = base[i] + change * slope[i];
+      if (x > high) high = x, high_slope = slope[i];
+      if (x < low) low = x, low_slope = slope[i];
+    }
+    const double span_slope = high_slope - low_slope, excess = high - low - wanted;
+    if (!(span_slope > least_slope)) return std::nullopt;
+    if (std::abs(excess) <= close_enough) break;
+    change -= excess / span_slope;
+  }
+  return change;
 }
 
 // Samples on the model closer than this (fraction of the diagonal) make sure
@@ -607,6 +633,56 @@ struct Model_resizer::Impl {
             Flipped_face_counter(naive_scaling(points, scale), guarded_faces()),
             extent_box(points)};
   }
+  // how a solver's solves move the model's points with the box: its
+  // Box_scale_response, interpolated when a Newton step first needs it
+  struct Model_response {
+    Resizing_solver::Box_scale_response of_mesh;
+    std::vector<Vec3> per_axis, per_smallest_scale;  // of the model's points
+  };
+  // The box scale at which the next solve meets the model's extent along
+  // the axes that `missed` it in `r`, by Newton's method on the extent as
+  // `response` moves `r`'s points; `first_step`: whether that solve is a
+  // first global step, whose uniform scale is the smallest of the box's and
+  // so moves every axis with that one's. False if the model barely follows
+  // the box along one of them.
+  bool next_box_scale(const Resizing_result& r, Model_response& response, bool first_step,
+                      const Target& target, const std::array<bool, 3>& missed, Vec3& next) const {
+    const Vec3& at = r.box_scale;
+    next = at;
+    const int smallest = int(std::min_element(at.begin(), at.end()) - at.begin());
+    const bool moves_all =
+        first_step && missed[smallest] && !response.of_mesh.per_smallest_scale.empty();
+    if (response.per_axis.empty())
+      response.per_axis = embedding.interpolate(mesh, response.of_mesh.per_axis);
+    if (moves_all && response.per_smallest_scale.empty())
+      response.per_smallest_scale = embedding.interpolate(mesh, response.of_mesh.per_smallest_scale);
+    double smallest_change = 0;
+    std::vector<double> base, slope;
+    for (int a : {smallest, (smallest + 1) % 3, (smallest + 2) % 3}) {
+      if (!missed[a]) continue;
+      base.clear();
+      slope.clear();
+      auto add = [&](std::size_t v) {
+        double x = r.points[v][a], dx = response.per_axis[v][a];
+        if (moves_all && a == smallest) dx += response.per_smallest_scale[v][a];
+        if (moves_all && a != smallest) x += smallest_change * response.per_smallest_scale[v][a];
+        base.push_back(x);
+        slope.push_back(dx);
+      };
+      if (extent_points.empty())
+        for (std::size_t v = 0; v < r.points.size(); ++v) add(v);
+      else
+        for (std::size_t v : extent_points) add(v);
+      const double rest = target.rest_extent.extent(a), wanted = target.scale[a] * rest;
+      // far within the tolerance: the solve, not this, sets how close it gets
+      const std::optional<double> change =
+          span_change(base, slope, wanted, 0.05 * rest, 0.01 * options.extent_tolerance * wanted);
+      if (!change) return false;
+      next[a] = std::max(at[a] + *change, 0.05 * target.scale[a]);
+      if (a == smallest) smallest_change = next[a] - at[a];
+    }
+    return true;
+  }
   // made at the first fold, for every later one (the mesh does not change)
   mutable std::optional<Fold_repairer> fold_repairer;
   // A linear solve at full contrast turns over a few free tetrahedra beside
@@ -1154,25 +1230,25 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
   Resizing_result r;
   double solve_seconds = 0;
   std::size_t linear_iterations = 0;
-  // One solve at `box_scale` into r; returns whether the extent is met,
-  // and sets `next` to the secant step (`previous`: the last solve of this
-  // kind, or none) and `extent` to the model's extent
-  struct Sample {
-    Vec3 box_scale, extent;
-  };
-  Vec3 extent;
   // the iterated solve the corrections rescale (`Resizing_solver::rescaled`)
   std::optional<Solve_result> iterated;
   enum class Kind { first_step, full, rescale };
   const Solver_options& schedule = solver.options();
   const bool is_iterated =
       schedule.energy == Energy::similarity && (schedule.iterations > 1 || schedule.steps > 1);
-  // whether the model follows the box at all: a stiff model that barely
-  // does (bunny00 at contrast 1000: 0.04 of the box's stretch in x, so a
-  // box 14 times wider) is left to a retry at a lower contrast
-  bool reachable = true;
-  auto solve_at = [&](const Vec3& box_scale, Kind kind, const std::optional<Sample>& previous,
-                      Vec3& next) {
+  Model_response response{solver.box_scale_response(), {}, {}};
+  // whether another box can still bring the extent closer. Newton's step is
+  // exact but for the fold repairs (and a first step whose smallest scale
+  // changes axis), so: not if the model barely follows the box (bunny00 at
+  // contrast 1000: 0.04 of the box's stretch in x, so a box 14 times wider),
+  // nor once a step has not halved the extent's error or needed a repair of
+  // a tenth of the mesh (bunny00 Loop 1 at 1.2 : 1.3 : 1: a repair of 1435 of
+  // 8246 vertices moved the extent by 1% at every box). A retry follows.
+  bool steering = true;
+  double last_error = std::numeric_limits<double>::infinity();
+  // One solve at `box_scale` into r; returns whether the extent is met, and
+  // sets `next` to the box scale at which the next solve should meet it
+  auto solve_at = [&](const Vec3& box_scale, Kind kind, Vec3& next) {
     r.mesh = kind == Kind::rescale ? solver.rescaled(*iterated, box_scale)
                                    : solver.solve(box_scale, target.motions,
                                                   kind == Kind::first_step);
@@ -1190,32 +1266,27 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
     ++r.solves;
     r.box_scale = box_scale;
     const Axis_box got = extent_box(r.points);
-    extent = {got.extent(0), got.extent(1), got.extent(2)};
-    bool converged = true;
-    next = box_scale;
+    std::array<bool, 3> missed{};
+    double error = 0;  // relative, of the worst axis
     for (int a = 0; a < 3; ++a) {
+      if (!(rest_extent.extent(a) > 0)) continue;
       const double wanted = scale[a] * rest_extent.extent(a);
-      if (!(rest_extent.extent(a) > 0) ||
-          std::abs(got.extent(a) - wanted) <= options.extent_tolerance * wanted)
-        continue;
-      converged = false;
-      // secant on the model's extent as a function of the box scale; the first
-      // step assumes they change alike
-      double slope = rest_extent.extent(a);
-      if (previous && box_scale[a] != previous->box_scale[a])
-        slope = (got.extent(a) - previous->extent[a]) / (box_scale[a] - previous->box_scale[a]);
-      if (!(slope > 0.05 * rest_extent.extent(a))) {
-        reachable = false;
-        slope = rest_extent.extent(a);
-      }
-      next[a] = std::max(box_scale[a] + (wanted - got.extent(a)) / slope, 0.05 * scale[a]);
+      const double off = std::abs(got.extent(a) - wanted) / wanted;
+      missed[a] = !(off <= options.extent_tolerance);
+      error = std::max(error, off);
     }
-    r.extent_met = converged;
-    return converged;
+    r.extent_met = !missed[0] && !missed[1] && !missed[2];
+    if (r.extent_met) return true;
+    // a rescale follows an iterated solve; otherwise the same kind again
+    const bool next_first_step = kind == Kind::first_step || (kind == Kind::full && !is_iterated);
+    if (!(error <= 0.5 * last_error) || 10 * r.repaired_vertices > mesh.points.size() ||
+        !next_box_scale(r, response, next_first_step, target, missed, next))
+      steering = false;
+    last_error = error;
+    return false;
   };
 
   Vec3 box_scale = scale, next;
-  std::optional<Sample> previous;
   // An iterated solve is several global steps. The box is first corrected
   // on the first global step alone (precomputed, about 1 ms on 46k tets),
   // then solved iterated once, and then corrected by rescaling that solve's
@@ -1225,20 +1296,18 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
   std::optional<Resizing_result> first_step_met;
   if (is_iterated) {
     for (int it = 0; it < options.extent_iterations; ++it) {
-      const bool met = solve_at(box_scale, Kind::first_step, previous, next);
+      const bool met = solve_at(box_scale, Kind::first_step, next);
       if (met && !folded(r)) first_step_met = r;
-      if (met || folded(r) || !reachable) break;
-      previous = Sample{box_scale, extent};
+      if (met || folded(r) || !steering) break;
       box_scale = next;
     }
-    previous.reset();
+    last_error = std::numeric_limits<double>::infinity();
   }
   for (int it = 0; it < options.extent_iterations; ++it) {
     const bool converged =
-        solve_at(box_scale, it > 0 && is_iterated ? Kind::rescale : Kind::full, previous, next);
+        solve_at(box_scale, it > 0 && is_iterated ? Kind::rescale : Kind::full, next);
     if (folded(r) && it > 0) break;  // `last_valid` is the last fold-free one
-    if (converged || folded(r) || !reachable || it + 1 == options.extent_iterations) break;
-    previous = Sample{box_scale, extent};
+    if (converged || folded(r) || !steering || it + 1 == options.extent_iterations) break;
     box_scale = next;
     last_valid = std::move(r);  // its vectors are replaced by the next solve
   }

@@ -988,6 +988,26 @@ Solve_result Resizing_solver::rescaled(const Solve_result& solved, const Vec3& s
   return result;
 }
 
+Resizing_solver::Box_scale_response Resizing_solver::box_scale_response() const {
+  const Impl& m = *m_impl;
+  // a box face moves by its offset from the centre per unit of scale
+  Axis_box offsets;
+  for (int c = 0; c < 3; ++c) {
+    offsets.min[c] = m.mesh.box.min[c] - m.mesh.box.center(c);
+    offsets.max[c] = m.mesh.box.max[c] - m.mesh.box.center(c);
+  }
+  Box_scale_response response;
+  response.per_axis.assign(m.mesh.points.size(), Vec3{0, 0, 0});
+  for (int c = 0; c < 3; ++c) m.set_coordinate(c, m.by_box_scale[c], offsets, response.per_axis);
+  if (m.options.energy == Energy::similarity && m.symmetries_are_diagonal()) {
+    response.per_smallest_scale.assign(m.mesh.points.size(), Vec3{0, 0, 0});
+    for (int c = 0; c < 3; ++c)  // the box faces stay: theirs is the box's scale
+      m.set_coordinate(c, m.first_step[c].by_uniform_scale, Axis_box{},
+                       response.per_smallest_scale);
+  }
+  return response;
+}
+
 std::vector<double> deformation_determinants(const Protective_mesh& mesh,
                                              const std::vector<Vec3>& positions) {
   std::vector<double> dets(mesh.tets.size());

@@ -484,6 +484,61 @@ TEST_F(Barbell, ARescaledSolveIsTheSolveAtTheNewBoxWhereTheTargetsStay) {
   EXPECT_EQ(rescaled.inverted_tets, 0u);
 }
 
+// box_scale_response() is what the extent correction's Newton steps rest
+// on: a rescale moves every vertex by it exactly, and so does the
+// precomputed first step, plus the response to its uniform scale when the
+// smallest of the scales changes.
+TEST_F(Barbell, TheBoxScaleResponseIsHowTheRescaleAndTheFirstStepMove) {
+  const CAR::Protective_mesh& mesh = resizer->protective_mesh();
+  const double d = mesh.box.diagonal();
+  const CAR::Resizing_solver solver(mesh, resizer->mesh_importance(), 1000, {}, {}, {mirror()});
+  const CAR::Resizing_solver::Box_scale_response response = solver.box_scale_response();
+  ASSERT_EQ(response.per_axis.size(), mesh.points.size());
+  ASSERT_EQ(response.per_smallest_scale.size(), mesh.points.size());
+  // by how far `b` is from `a` moved by `change` times the responses
+  auto off = [&](const CAR::Solve_result& a, const CAR::Solve_result& b, const CAR::Vec3& change,
+                 double smallest_change) {
+    double largest = 0;
+    for (std::size_t v = 0; v < mesh.points.size(); ++v)
+      for (int c = 0; c < 3; ++c) {
+        const double moved = a.positions[v][c] + change[c] * response.per_axis[v][c] +
+                             smallest_change * response.per_smallest_scale[v][c];
+        largest = std::max(largest, std::abs(b.positions[v][c] - moved));
+      }
+    return largest;
+  };
+  const CAR::Vec3 from{1.5, 1, 1.05}, wider{1.56, 1, 1.1}, lower{1.5, 0.96, 1.05};
+  const CAR::Solve_result solved = solver.solve(from), first = solver.solve(from, {}, true);
+  EXPECT_LT(off(solved, solver.rescaled(solved, wider), {0.06, 0, 0.05}, 0), 1e-9 * d);
+  EXPECT_LT(off(solved, solver.rescaled(solved, lower), {0, -0.04, 0}, 0), 1e-9 * d);
+  EXPECT_LT(off(first, solver.solve(wider, {}, true), {0.06, 0, 0.05}, 0), 1e-9 * d);
+  EXPECT_LT(off(first, solver.solve(lower, {}, true), {0, -0.04, 0}, -0.04), 1e-9 * d);
+  // the responses move the mesh: the box faces with the box, the spheres less
+  EXPECT_GT(off(first, solver.solve(lower, {}, true), {0, 0, 0}, 0), 1e-3 * d);
+
+  CAR::Solver_options paper;
+  paper.energy = CAR::Energy::paper;
+  EXPECT_TRUE(CAR::Resizing_solver(mesh, resizer->mesh_importance(), 1000, {}, paper)
+                  .box_scale_response()
+                  .per_smallest_scale.empty());
+}
+
+// On the barbell no solve needs a repair, so a solve is linear in the box and
+// the correction's one Newton step meets the extent far within the
+// tolerance: two solves a target.
+TEST_F(Barbell, OneNewtonStepMeetsTheExtentOfALinearSolve) {
+  for (const CAR::Vec3& scale : {CAR::Vec3{1.5, 1, 1}, CAR::Vec3{1, 1.4, 1}, CAR::Vec3{2, 1.2, 1}}) {
+    const CAR::Resizing_result r = resizer->resize(scale);
+    EXPECT_EQ(r.retries_used, 0);
+    EXPECT_EQ(r.repaired_vertices, 0u);
+    EXPECT_EQ(r.solves, 2);
+    const CAR::Axis_box box = CAR::bounding_box(scene->soup.points).scaled(scale);
+    const CAR::Vec3 error = CAR::extent_error(r.points, box);
+    for (int a = 0; a < 3; ++a)
+      EXPECT_LE(error[a], 0.02 * resizer->options().extent_tolerance) << "axis " << a;
+  }
+}
+
 TEST_F(Barbell, APcgShortOfItsToleranceIsAFailureNotAResult) {
   CAR::Solver_options options;
   options.linear_solver = CAR::Linear_solver::pcg;

@@ -41,7 +41,7 @@ struct Resizing_options {
   /// free space gets 0 here
   double exterior_importance = 0;
   /// relative tolerance on the model's own extent per axis: the box target
-  /// is corrected (secant steps, back-substitution only) until the model's
+  /// is corrected (Newton steps, back-substitution only) until the model's
   /// extent meets the requested one within it (the extent of the points in
   /// no region target, which go where they are asked). Pulling the extreme
   /// vertices instead acts as point loads and folds tetrahedra around them.

@@ -267,6 +267,23 @@ class Resizing_solver {
   /// when `scale` is near `solved.box_scale`. Throws `std::invalid_argument`
   /// if `solved` does not hold one position per mesh vertex.
   Solve_result rescaled(const Solve_result& solved, const Vec3& scale) const;
+  /// how a solve's vertices move with the box's scale
+  struct Box_scale_response {
+    /// coordinate `c` of element `v`: the change of vertex `v`'s
+    /// coordinate `c` per unit of `scale[c]`. `rescaled(solved, scale)` is
+    /// `solved.positions` plus `scale[c] - solved.box_scale[c]` times it in
+    /// every coordinate (up to rounding); so is the first global step, for
+    /// a change of any scale but the smallest.
+    std::vector<Vec3> per_axis;
+    /// vertex `v`'s move per unit of the first global step's uniform scale,
+    /// the smallest of the box's scales, which moves by `per_axis` too;
+    /// empty where that step is not precomputed (the paper's energy, a
+    /// symmetry that mixes the axes)
+    std::vector<Vec3> per_smallest_scale;
+  };
+  /// how this solver's solves move with the box's scale, which makes the
+  /// model's extent correction a Newton step (`Model_resizer`)
+  Box_scale_response box_scale_response() const;
 
   /// changes how `solve()` iterates: the options' `steps`, `iterations` and
   /// `rotations`, which the factorisation does not depend on. Throws
