@@ -461,7 +461,8 @@ struct Model_resizer::Impl {
   std::vector<Symmetry_constraint> symmetry_constraints;
   std::vector<Symmetry_use> symmetry_uses;
   std::vector<Region_constraint> region_constraints;
-  std::unique_ptr<Resizing_solver> solver;
+  struct Attempt_solver;
+  std::unique_ptr<Attempt_solver> solver;
   Preparation_timings timings;
 
   /// validates and takes the model, its importance, the options and the
@@ -514,10 +515,10 @@ struct Model_resizer::Impl {
   // target 889 ms, the next re-solves 131-134 ms; bench/RESULTS.md). Like
   // the solvers, which keep their factorisations' workspaces, resize() is
   // not for concurrent calls.
-  mutable std::vector<std::unique_ptr<Resizing_solver>> retry_solvers;  // by attempt - 1
-  const Resizing_solver& retry_solver(int attempt) const {
+  mutable std::vector<std::unique_ptr<Attempt_solver>> retry_solvers;  // by attempt - 1
+  const Attempt_solver& retry_solver(int attempt) const {
     if (retry_solvers.size() < std::size_t(attempt)) retry_solvers.resize(std::size_t(attempt));
-    std::unique_ptr<Resizing_solver>& kept = retry_solvers[std::size_t(attempt - 1)];
+    std::unique_ptr<Attempt_solver>& kept = retry_solvers[std::size_t(attempt - 1)];
     if (!kept) {
       log("retry " + std::to_string(attempt) + ": factorisation");
       kept = make_solver(retry_options(attempt), retry_contrast(attempt), attempt);
@@ -633,50 +634,75 @@ struct Model_resizer::Impl {
             Flipped_face_counter(naive_scaling(points, scale), guarded_faces()),
             extent_box(points)};
   }
-  // how a solver's solves move the model's points with the box: its
-  // Box_scale_response, interpolated when a Newton step first needs it
-  struct Model_response {
+  // How a solver's solves move the model's extent points with the box: its
+  // Box_scale_response, carried to the points of `extent_points` (all points
+  // if it is empty) and laid out by axis, each when a Newton step first
+  // needs it
+  struct Extent_response {
     Resizing_solver::Box_scale_response of_mesh;
-    std::vector<Vec3> per_axis, per_smallest_scale;  // of the model's points
+    std::array<std::vector<double>, 3> per_axis, per_smallest_scale;
+  };
+  std::array<std::vector<double>, 3> on_extent_points(const std::vector<Vec3>& of_mesh) const {
+    const std::vector<Vec3> moved = embedding.interpolate(mesh, of_mesh);
+    std::array<std::vector<double>, 3> by_axis;
+    for (int a = 0; a < 3; ++a) {
+      if (extent_points.empty())
+        for (const Vec3& p : moved) by_axis[a].push_back(p[a]);
+      else
+        for (std::size_t v : extent_points) by_axis[a].push_back(moved[v][a]);
+    }
+    return by_axis;
+  }
+  // A solver, with how its solves move the model's extent points: kept with
+  // it from its first correction (0.8 ms a target on bunny00 Loop 1's 151k
+  // points)
+  struct Attempt_solver {
+    template <class... Args>
+    explicit Attempt_solver(Args&&... args) : solver(std::forward<Args>(args)...) {}
+    Resizing_solver solver;
+    mutable std::optional<Extent_response> extent_response;
   };
   // The box scale at which the next solve meets the model's extent along
   // the axes that `missed` it in `r`, by Newton's method on the extent as
-  // `response` moves `r`'s points; `first_step`: whether that solve is a
-  // first global step, whose uniform scale is the smallest of the box's and
-  // so moves every axis with that one's. False if the model barely follows
-  // the box along one of them.
-  bool next_box_scale(const Resizing_result& r, Model_response& response, bool first_step,
+  // the attempt's solves move `r`'s points; `first_step`: whether that solve
+  // is a first global step, whose uniform scale is the smallest of the box's
+  // and so moves every axis with that one's. False if the model barely
+  // follows the box along one of them.
+  bool next_box_scale(const Resizing_result& r, const Attempt_solver& attempt, bool first_step,
                       const Target& target, const std::array<bool, 3>& missed, Vec3& next) const {
+    if (!attempt.extent_response)
+      attempt.extent_response = Extent_response{attempt.solver.box_scale_response(), {}, {}};
+    Extent_response& response = *attempt.extent_response;
     const Vec3& at = r.box_scale;
     next = at;
     const int smallest = int(std::min_element(at.begin(), at.end()) - at.begin());
     const bool moves_all =
         first_step && missed[smallest] && !response.of_mesh.per_smallest_scale.empty();
-    if (response.per_axis.empty())
-      response.per_axis = embedding.interpolate(mesh, response.of_mesh.per_axis);
-    if (moves_all && response.per_smallest_scale.empty())
-      response.per_smallest_scale = embedding.interpolate(mesh, response.of_mesh.per_smallest_scale);
+    if (response.per_axis[0].empty()) response.per_axis = on_extent_points(response.of_mesh.per_axis);
+    if (moves_all && response.per_smallest_scale[0].empty())
+      response.per_smallest_scale = on_extent_points(response.of_mesh.per_smallest_scale);
     double smallest_change = 0;
     std::vector<double> base, slope;
     for (int a : {smallest, (smallest + 1) % 3, (smallest + 2) % 3}) {
       if (!missed[a]) continue;
       base.clear();
-      slope.clear();
-      auto add = [&](std::size_t v) {
-        double x = r.points[v][a], dx = response.per_axis[v][a];
-        if (moves_all && a == smallest) dx += response.per_smallest_scale[v][a];
-        if (moves_all && a != smallest) x += smallest_change * response.per_smallest_scale[v][a];
-        base.push_back(x);
-        slope.push_back(dx);
-      };
       if (extent_points.empty())
-        for (std::size_t v = 0; v < r.points.size(); ++v) add(v);
+        for (const Vec3& p : r.points) base.push_back(p[a]);
       else
-        for (std::size_t v : extent_points) add(v);
+        for (std::size_t v : extent_points) base.push_back(r.points[v][a]);
+      const std::vector<double>* slopes = &response.per_axis[a];
+      if (moves_all && a == smallest) {
+        slope = response.per_axis[a];
+        for (std::size_t i = 0; i < slope.size(); ++i) slope[i] += response.per_smallest_scale[a][i];
+        slopes = &slope;
+      }
+      if (moves_all && a != smallest)
+        for (std::size_t i = 0; i < base.size(); ++i)
+          base[i] += smallest_change * response.per_smallest_scale[a][i];
       const double rest = target.rest_extent.extent(a), wanted = target.scale[a] * rest;
       // far within the tolerance: the solve, not this, sets how close it gets
       const std::optional<double> change =
-          span_change(base, slope, wanted, 0.05 * rest, 0.01 * options.extent_tolerance * wanted);
+          span_change(base, *slopes, wanted, 0.05 * rest, 0.01 * options.extent_tolerance * wanted);
       if (!change) return false;
       next[a] = std::max(at[a] + *change, 0.05 * target.scale[a]);
       if (a == smallest) smallest_change = next[a] - at[a];
@@ -712,24 +738,30 @@ struct Model_resizer::Impl {
   static bool folded(const Resizing_result& r) {
     return r.mesh.inverted_tets > 0 || r.flipped_faces > 0;
   }
+  // a folded result's folds: its faces are not checked while tetrahedra are inverted
+  static std::string folds(const Resizing_result& r) {
+    return r.mesh.inverted_tets > 0 ? std::to_string(r.mesh.inverted_tets) + " inverted tetrahedra"
+                                    : std::to_string(r.flipped_faces) + " flipped faces";
+  }
   /// `last_valid`: the last fold-free solve, if a later one folded
-  Resizing_result solve_to_extent(const Resizing_solver& solver, const Target& target,
+  Resizing_result solve_to_extent(const Attempt_solver& attempt, const Target& target,
                                   std::optional<Resizing_result>& last_valid) const;
   /// the solver of `attempt` (0: the first), with its kept factorisation
-  std::unique_ptr<Resizing_solver> make_solver(const Solver_options& s, double contrast,
-                                               int attempt) const {
+  std::unique_ptr<Attempt_solver> make_solver(const Solver_options& s, double contrast,
+                                              int attempt) const {
     std::string kept;
     if (std::size_t(attempt) < kept_factorisations.size())
       kept = std::exchange(kept_factorisations[std::size_t(attempt)], {});
-    auto solver = std::make_unique<Resizing_solver>(
-        mesh, mesh_importance, contrast, region_constraints, s, symmetry_constraints, kept,
-        vertex_order);
-    if (!solver->vertex_order().vertices.empty()) vertex_order = solver->vertex_order();
+    auto made = std::make_unique<Attempt_solver>(mesh, mesh_importance, contrast,
+                                                 region_constraints, s, symmetry_constraints,
+                                                 kept, vertex_order);
+    const Resizing_solver& solver = made->solver;
+    if (!solver.vertex_order().vertices.empty()) vertex_order = solver.vertex_order();
     if (!kept.empty())
-      log(solver->factorisations_taken() == 3
+      log(solver.factorisations_taken() == 3
               ? "the prepared space's factorisations taken"
               : "the prepared space's factorisations do not fit: factorised");
-    return solver;
+    return made;
   }
 };
 
@@ -870,10 +902,10 @@ Prepared_space Model_resizer::prepared() const {
   // those given and not needed yet (the others were taken: empty), then the built ones'
   std::vector<std::string> factorisations = m.kept_factorisations;
   factorisations.resize(std::max(factorisations.size(), m.retry_solvers.size() + 1));
-  factorisations[0] = m.solver->factorisations();
+  factorisations[0] = m.solver->solver.factorisations();
   for (std::size_t attempt = 1; attempt <= m.retry_solvers.size(); ++attempt)
     if (const auto& built = m.retry_solvers[attempt - 1])
-      factorisations[attempt] = built->factorisations();
+      factorisations[attempt] = built->solver.factorisations();
   while (!factorisations.empty() && factorisations.back().empty()) factorisations.pop_back();
   return {m.mesh, m.sample_embedding, m.mesh_importance, std::move(factorisations)};
 }
@@ -1077,7 +1109,7 @@ Update_cost Model_resizer::set_region_targets(std::vector<Region_target> targets
   if (same_regions(targets, m.region_targets)) {
     m.region_targets = std::move(targets);
     const Solver_options s = m.schedule();
-    m.solver->set_schedule(s.steps, s.iterations, s.rotations);
+    m.solver->solver.set_schedule(s.steps, s.iterations, s.rotations);
     m.drop_retry_systems();  // built for the old schedule
     return Update_cost::re_solve;
   }
@@ -1223,8 +1255,9 @@ std::vector<Vec3> Model_resizer::carry(const std::vector<Vec3>& points,
 // barbell's free space (its left sphere grown by 1.1); if every retry folds
 // too, that solve is the result, its extent met as closely as it could be.
 Resizing_result Model_resizer::Impl::solve_to_extent(
-    const Resizing_solver& solver, const Target& target,
+    const Attempt_solver& attempt, const Target& target,
     std::optional<Resizing_result>& last_valid) const {
+  const Resizing_solver& solver = attempt.solver;
   const Vec3& scale = target.scale;
   const Axis_box& rest_extent = target.rest_extent;
   Resizing_result r;
@@ -1236,7 +1269,6 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
   const Solver_options& schedule = solver.options();
   const bool is_iterated =
       schedule.energy == Energy::similarity && (schedule.iterations > 1 || schedule.steps > 1);
-  Model_response response{solver.box_scale_response(), {}, {}};
   // whether another box can still bring the extent closer. Newton's step is
   // exact but for the fold repairs (and a first step whose smallest scale
   // changes axis), so: not if the model barely follows the box (bunny00 at
@@ -1258,13 +1290,22 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
     linear_iterations += r.mesh.linear_iterations;
     r.mesh.solve_seconds = solve_seconds;  // all the solves this target took
     r.mesh.linear_iterations = linear_iterations;
+    ++r.solves;
+    r.box_scale = box_scale;
+    if (r.mesh.inverted_tets > 0) {
+      // folded whatever the model does, and never a result: it is not
+      // carried (2.2 ms on bunny00 Loop 1's 302k faces)
+      r.points.clear();
+      r.flipped_faces = 0;
+      r.interpolate_seconds = 0;
+      r.extent_met = false;
+      return false;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     r.points = embedding.interpolate(mesh, r.mesh.positions);
     keep_flat_axes(r.points);
     r.interpolate_seconds = seconds_since(t0);
     r.flipped_faces = target.fold_check.count(r.points);
-    ++r.solves;
-    r.box_scale = box_scale;
     const Axis_box got = extent_box(r.points);
     std::array<bool, 3> missed{};
     double error = 0;  // relative, of the worst axis
@@ -1280,7 +1321,7 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
     // a rescale follows an iterated solve; otherwise the same kind again
     const bool next_first_step = kind == Kind::first_step || (kind == Kind::full && !is_iterated);
     if (!(error <= 0.5 * last_error) || 10 * r.repaired_vertices > mesh.points.size() ||
-        !next_box_scale(r, response, next_first_step, target, missed, next))
+        !next_box_scale(r, attempt, next_first_step, target, missed, next))
       steering = false;
     last_error = error;
     return false;
@@ -1339,10 +1380,7 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
        (Impl::folded(result) || !result.extent_met) && attempt <= m.options.retries; ++attempt) {
     const double contrast = m.retry_contrast(attempt);
     const std::string why =
-        Impl::folded(result)
-            ? std::to_string(result.mesh.inverted_tets) + " inverted tetrahedra, " +
-                  std::to_string(result.flipped_faces) + " flipped faces"
-            : "the model's extent not met";
+        Impl::folded(result) ? Impl::folds(result) : "the model's extent not met";
     m.log("retry " + std::to_string(attempt) + ": " + why +
           "; more smoothing and steps, contrast " + std::to_string(contrast));
     const int solves = result.solves;
@@ -1373,9 +1411,7 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
     return *fallback;
   }
   if (Impl::folded(result))
-    throw Resizing_failure("no fold-free result: " + std::to_string(result.mesh.inverted_tets) +
-                           " tetrahedra still inverted and " +
-                           std::to_string(result.flipped_faces) + " faces flipped after " +
+    throw Resizing_failure("no fold-free result: " + Impl::folds(result) + " after " +
                            std::to_string(m.options.retries) +
                            " retries (try a smaller stretch, lower --contrast or more --margin)");
   return result;

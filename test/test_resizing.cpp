@@ -1052,7 +1052,10 @@ TEST(Resizing, AFoldThatSurvivesEveryRetryIsAFailureNotAResult) {
   try {
     const auto r = resizer.resize({0.3, 3, 1});
     EXPECT_EQ(r.mesh.inverted_tets, 0u);
-  } catch (const CAR::Resizing_failure& e) {
-    EXPECT_NE(std::string(e.what()).find("inverted"), std::string::npos);
+  } catch (const CAR::Resizing_failure& e) {  // which names the folds
+    const std::string what = e.what();
+    EXPECT_TRUE(what.find(" inverted tetrahedra after ") != std::string::npos ||
+                what.find(" flipped faces after ") != std::string::npos)
+        << what;
   }
 }
