@@ -19,6 +19,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <tuple>
 #include <utility>
 
@@ -599,6 +600,13 @@ struct Model_resizer::Impl {
   // by 1.5% of the diagonal folded as the correction squeezed the box
   // back to the requested height)
   std::vector<std::size_t> extent_points;
+  template <class Visit>
+  void for_each_extent_point(std::size_t points, Visit&& visit) const {
+    if (extent_points.empty())
+      for (std::size_t v = 0; v < points; ++v) visit(v);
+    else
+      for (std::size_t v : extent_points) visit(v);
+  }
   Axis_box extent_box(const std::vector<Vec3>& positions) const {
     if (extent_points.empty()) return bounding_box(positions);
     std::vector<Vec3> subset;
@@ -635,30 +643,25 @@ struct Model_resizer::Impl {
             extent_box(points)};
   }
   // How a solver's solves move the model's extent points with the box: its
-  // Box_scale_response, carried to the points of `extent_points` (all points
-  // if it is empty) and laid out by axis, each when a Newton step first
-  // needs it
+  // Box_scale_response, carried to `extent_points` and laid out by axis,
+  // each when a Newton step first needs it
   struct Extent_response {
     Resizing_solver::Box_scale_response of_mesh;
     std::array<std::vector<double>, 3> per_axis, per_smallest_scale;
   };
-  std::array<std::vector<double>, 3> on_extent_points(const std::vector<Vec3>& of_mesh) const {
+  std::array<std::vector<double>, 3> carried_to_extent_points(
+      const std::vector<Vec3>& of_mesh) const {
     const std::vector<Vec3> moved = embedding.interpolate(mesh, of_mesh);
     std::array<std::vector<double>, 3> by_axis;
-    for (int a = 0; a < 3; ++a) {
-      if (extent_points.empty())
-        for (const Vec3& p : moved) by_axis[a].push_back(p[a]);
-      else
-        for (std::size_t v : extent_points) by_axis[a].push_back(moved[v][a]);
-    }
+    for (int a = 0; a < 3; ++a)
+      for_each_extent_point(moved.size(), [&](std::size_t v) { by_axis[a].push_back(moved[v][a]); });
     return by_axis;
   }
   // A solver, with how its solves move the model's extent points: kept with
   // it from its first correction (0.8 ms a target on bunny00 Loop 1's 151k
-  // points)
+  // points; the extent points change only with a new solver)
   struct Attempt_solver {
-    template <class... Args>
-    explicit Attempt_solver(Args&&... args) : solver(std::forward<Args>(args)...) {}
+    explicit Attempt_solver(Resizing_solver made) : solver(std::move(made)) {}
     Resizing_solver solver;
     mutable std::optional<Extent_response> extent_response;
   };
@@ -666,30 +669,35 @@ struct Model_resizer::Impl {
   // the axes that `missed` it in `r`, by Newton's method on the extent as
   // the attempt's solves move `r`'s points; `first_step`: whether that solve
   // is a first global step, whose uniform scale is the smallest of the box's
-  // and so moves every axis with that one's. False if the model barely
-  // follows the box along one of them.
+  // scales. Changing that scale moves every axis, so then every axis is
+  // corrected (a tie for the smallest is left to the next solve to show).
+  // False if the model barely follows the box along one of them.
   bool next_box_scale(const Resizing_result& r, const Attempt_solver& attempt, bool first_step,
-                      const Target& target, const std::array<bool, 3>& missed, Vec3& next) const {
+                      const Target& target, std::array<bool, 3> missed, Vec3& next) const {
     if (!attempt.extent_response)
       attempt.extent_response = Extent_response{attempt.solver.box_scale_response(), {}, {}};
     Extent_response& response = *attempt.extent_response;
     const Vec3& at = r.box_scale;
     next = at;
     const int smallest = int(std::min_element(at.begin(), at.end()) - at.begin());
-    const bool moves_all =
-        first_step && missed[smallest] && !response.of_mesh.per_smallest_scale.empty();
-    if (response.per_axis[0].empty()) response.per_axis = on_extent_points(response.of_mesh.per_axis);
+    const bool moves_all = first_step && missed[smallest] &&
+                           !response.of_mesh.per_smallest_scale.empty() &&
+                           at[(smallest + 1) % 3] > at[smallest] &&
+                           at[(smallest + 2) % 3] > at[smallest];
+    if (response.per_axis[0].empty())
+      response.per_axis = carried_to_extent_points(response.of_mesh.per_axis);
     if (moves_all && response.per_smallest_scale[0].empty())
-      response.per_smallest_scale = on_extent_points(response.of_mesh.per_smallest_scale);
+      response.per_smallest_scale = carried_to_extent_points(response.of_mesh.per_smallest_scale);
+    if (moves_all)
+      for (int a = 0; a < 3; ++a) missed[a] = target.rest_extent.extent(a) > 0;
     double smallest_change = 0;
     std::vector<double> base, slope;
     for (int a : {smallest, (smallest + 1) % 3, (smallest + 2) % 3}) {
       if (!missed[a]) continue;
       base.clear();
-      if (extent_points.empty())
-        for (const Vec3& p : r.points) base.push_back(p[a]);
-      else
-        for (std::size_t v : extent_points) base.push_back(r.points[v][a]);
+      for_each_extent_point(r.points.size(), [&](std::size_t v) { base.push_back(r.points[v][a]); });
+      if (response.per_axis[a].size() != base.size())
+        throw std::logic_error("Model_resizer: an extent response of other points");
       const std::vector<double>* slopes = &response.per_axis[a];
       if (moves_all && a == smallest) {
         slope = response.per_axis[a];
@@ -752,9 +760,9 @@ struct Model_resizer::Impl {
     std::string kept;
     if (std::size_t(attempt) < kept_factorisations.size())
       kept = std::exchange(kept_factorisations[std::size_t(attempt)], {});
-    auto made = std::make_unique<Attempt_solver>(mesh, mesh_importance, contrast,
-                                                 region_constraints, s, symmetry_constraints,
-                                                 kept, vertex_order);
+    auto made = std::make_unique<Attempt_solver>(
+        Resizing_solver(mesh, mesh_importance, contrast, region_constraints, s,
+                        symmetry_constraints, kept, vertex_order));
     const Resizing_solver& solver = made->solver;
     if (!solver.vertex_order().vertices.empty()) vertex_order = solver.vertex_order();
     if (!kept.empty())
@@ -1278,6 +1286,7 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
   // 8246 vertices moved the extent by 1% at every box). A retry follows.
   bool steering = true;
   double last_error = std::numeric_limits<double>::infinity();
+  bool worse = false;  // whether the last solve missed the extent by more than the one before
   // One solve at `box_scale` into r; returns whether the extent is met, and
   // sets `next` to the box scale at which the next solve should meet it
   auto solve_at = [&](const Vec3& box_scale, Kind kind, Vec3& next) {
@@ -1314,7 +1323,7 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
       const double wanted = scale[a] * rest_extent.extent(a);
       const double off = std::abs(got.extent(a) - wanted) / wanted;
       missed[a] = !(off <= options.extent_tolerance);
-      error = std::max(error, off);
+      if (!(off <= error)) error = off;  // NaN too
     }
     r.extent_met = !missed[0] && !missed[1] && !missed[2];
     if (r.extent_met) return true;
@@ -1323,6 +1332,7 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
     if (!(error <= 0.5 * last_error) || 10 * r.repaired_vertices > mesh.points.size() ||
         !next_box_scale(r, attempt, next_first_step, target, missed, next))
       steering = false;
+    worse = !(error <= last_error);
     last_error = error;
     return false;
   };
@@ -1342,12 +1352,23 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
       if (met || folded(r) || !steering) break;
       box_scale = next;
     }
+    // the iterated solve and its rescales start afresh
+    steering = true;
     last_error = std::numeric_limits<double>::infinity();
   }
   for (int it = 0; it < options.extent_iterations; ++it) {
     const bool converged =
         solve_at(box_scale, it > 0 && is_iterated ? Kind::rescale : Kind::full, next);
     if (folded(r) && it > 0) break;  // `last_valid` is the last fold-free one
+    if (!converged && worse && last_valid) {  // the solve before missed by less
+      const int solves = r.solves;
+      r = std::move(*last_valid);
+      last_valid.reset();
+      r.solves = solves;
+      r.mesh.solve_seconds = solve_seconds;
+      r.mesh.linear_iterations = linear_iterations;
+      break;
+    }
     if (converged || folded(r) || !steering || it + 1 == options.extent_iterations) break;
     box_scale = next;
     last_valid = std::move(r);  // its vectors are replaced by the next solve

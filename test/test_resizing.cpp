@@ -485,9 +485,10 @@ TEST_F(Barbell, ARescaledSolveIsTheSolveAtTheNewBoxWhereTheTargetsStay) {
 }
 
 // box_scale_response() is what the extent correction's Newton steps rest
-// on: a rescale moves every vertex by it exactly, and so does the
-// precomputed first step, plus the response to its uniform scale when the
-// smallest of the scales changes.
+// on: a rescale moves every vertex by it exactly (the same arithmetic, so
+// this checks the layout of its free and fixed vertices), and so does the
+// precomputed first step, solved afresh, plus the response to its uniform
+// scale when the smallest of the scales changes.
 TEST_F(Barbell, TheBoxScaleResponseIsHowTheRescaleAndTheFirstStepMove) {
   const CAR::Protective_mesh& mesh = resizer->protective_mesh();
   const double d = mesh.box.diagonal();
@@ -513,7 +514,7 @@ TEST_F(Barbell, TheBoxScaleResponseIsHowTheRescaleAndTheFirstStepMove) {
   EXPECT_LT(off(solved, solver.rescaled(solved, lower), {0, -0.04, 0}, 0), 1e-9 * d);
   EXPECT_LT(off(first, solver.solve(wider, {}, true), {0.06, 0, 0.05}, 0), 1e-9 * d);
   EXPECT_LT(off(first, solver.solve(lower, {}, true), {0, -0.04, 0}, -0.04), 1e-9 * d);
-  // the responses move the mesh: the box faces with the box, the spheres less
+  // and they are not nothing: without them the first step is far off
   EXPECT_GT(off(first, solver.solve(lower, {}, true), {0, 0, 0}, 0), 1e-3 * d);
 
   CAR::Solver_options paper;
@@ -525,7 +526,8 @@ TEST_F(Barbell, TheBoxScaleResponseIsHowTheRescaleAndTheFirstStepMove) {
 
 // On the barbell no solve needs a repair, so a solve is linear in the box and
 // the correction's one Newton step meets the extent far within the
-// tolerance: two solves a target.
+// tolerance: two solves a target. (Secant steps made two too, within the
+// tolerance only: the bound on the error is what tells them apart.)
 TEST_F(Barbell, OneNewtonStepMeetsTheExtentOfALinearSolve) {
   for (const CAR::Vec3& scale : {CAR::Vec3{1.5, 1, 1}, CAR::Vec3{1, 1.4, 1}, CAR::Vec3{2, 1.2, 1}}) {
     const CAR::Resizing_result r = resizer->resize(scale);
@@ -1038,8 +1040,9 @@ TEST(Resizing, RealMultiComponentModelFromCgalData) {
 }
 
 TEST(Resizing, AFoldThatSurvivesEveryRetryIsAFailureNotAResult) {
-  // a coarse mesh, an extreme contrast and a large squeeze: the guard must either
-  // deliver a fold-free result or throw
+  // a coarse mesh, an extreme contrast and a large squeeze, no retries: the
+  // guard throws rather than return a fold, and says which (here faces turn
+  // over with no tetrahedron inverted)
   const CAR::Scene scene = CAR::make_barbell();
   std::vector<double> importance(scene.soup.points.size(), 0.0);
   for (std::size_t v : scene.important_vertices()) importance[v] = 1;
@@ -1051,11 +1054,11 @@ TEST(Resizing, AFoldThatSurvivesEveryRetryIsAFailureNotAResult) {
       scene.soup.points, CAR::triangulate_polygons(scene.soup).triangles, importance, options);
   try {
     const auto r = resizer.resize({0.3, 3, 1});
-    EXPECT_EQ(r.mesh.inverted_tets, 0u);
-  } catch (const CAR::Resizing_failure& e) {  // which names the folds
+    ADD_FAILURE() << "a result: " << r.mesh.inverted_tets << " inverted tetrahedra, "
+                  << r.flipped_faces << " flipped faces";
+  } catch (const CAR::Resizing_failure& e) {
     const std::string what = e.what();
-    EXPECT_TRUE(what.find(" inverted tetrahedra after ") != std::string::npos ||
-                what.find(" flipped faces after ") != std::string::npos)
-        << what;
+    EXPECT_EQ(what.find("no fold-free result: "), 0u) << what;
+    EXPECT_NE(what.find(" flipped faces after 0 retries"), std::string::npos) << what;
   }
 }

@@ -97,9 +97,7 @@ struct Resizing_result {
   Vec3 box_scale{{1, 1, 1}};  ///< scale of the protective box that gave the model its extent
   /// the model's faces turned against the naive scaling (`flipped_faces()`
   /// of quality.h), those of region targets left out: the fold-over guard
-  /// retries them as it does inverted tetrahedra (they are not counted, nor
-  /// the points carried, for a solve whose tetrahedra stay inverted: that is
-  /// never a result)
+  /// retries them as it does inverted tetrahedra
   std::size_t flipped_faces = 0;
   int solves = 0;             ///< solves made (extent correction and retries)
   /// the attempt that gave the result: 0 for the first, at most `Resizing_options::retries`

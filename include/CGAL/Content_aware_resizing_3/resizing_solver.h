@@ -272,13 +272,14 @@ class Resizing_solver {
     /// coordinate `c` of element `v`: the change of vertex `v`'s
     /// coordinate `c` per unit of `scale[c]`. `rescaled(solved, scale)` is
     /// `solved.positions` plus `scale[c] - solved.box_scale[c]` times it in
-    /// every coordinate (up to rounding); so is the first global step, for
+    /// every coordinate (up to rounding); so is a solve of the paper's
+    /// energy (its own rescale), and the precomputed first global step for
     /// a change of any scale but the smallest.
     std::vector<Vec3> per_axis;
     /// vertex `v`'s move per unit of the first global step's uniform scale,
-    /// the smallest of the box's scales, which moves by `per_axis` too;
-    /// empty where that step is not precomputed (the paper's energy, a
-    /// symmetry that mixes the axes)
+    /// the smallest of the box's scales, which moves by `per_axis` too.
+    /// Only where that step is precomputed (the similarity energy, no
+    /// symmetry that mixes the axes); empty otherwise.
     std::vector<Vec3> per_smallest_scale;
   };
   /// how this solver's solves move with the box's scale, which makes the
