@@ -666,24 +666,28 @@ struct Model_resizer::Impl {
     mutable std::optional<Extent_response> extent_response;
   };
   // The box scale at which the next solve meets the model's extent along
-  // the axes that `missed` it in `r`, by Newton's method on the extent as
-  // the attempt's solves move `r`'s points; `first_step`: whether that solve
-  // is a first global step, whose uniform scale is the smallest of the box's
-  // scales. Changing that scale moves every axis, so then every axis is
-  // corrected (a tie for the smallest is left to the next solve to show).
-  // False if the model barely follows the box along one of them.
-  bool next_box_scale(const Resizing_result& r, const Attempt_solver& attempt, bool first_step,
-                      const Target& target, std::array<bool, 3> missed, Vec3& next) const {
+  // the axes that `missed` it in `r` (whose extent is `got`), by Newton's
+  // method on the extent as the attempt's solves move `r`'s points;
+  // `first_step`: whether that solve is a first global step, whose uniform
+  // scale is the smallest of the box's scales. Changing that scale moves
+  // every axis, so then every axis is corrected. A scale tied for the
+  // smallest changes it only by shrinking (a first step that grows it is
+  // left to the next solve to show). False if the model barely follows the
+  // box along one of them.
+  bool next_box_scale(const Resizing_result& r, const Axis_box& got, const Attempt_solver& attempt,
+                      bool first_step, const Target& target, std::array<bool, 3> missed,
+                      Vec3& next) const {
     if (!attempt.extent_response)
       attempt.extent_response = Extent_response{attempt.solver.box_scale_response(), {}, {}};
     Extent_response& response = *attempt.extent_response;
     const Vec3& at = r.box_scale;
     next = at;
     const int smallest = int(std::min_element(at.begin(), at.end()) - at.begin());
+    const bool alone = at[(smallest + 1) % 3] > at[smallest] && at[(smallest + 2) % 3] > at[smallest];
+    const bool shrinks =
+        got.extent(smallest) > target.scale[smallest] * target.rest_extent.extent(smallest);
     const bool moves_all = first_step && missed[smallest] &&
-                           !response.of_mesh.per_smallest_scale.empty() &&
-                           at[(smallest + 1) % 3] > at[smallest] &&
-                           at[(smallest + 2) % 3] > at[smallest];
+                           !response.of_mesh.per_smallest_scale.empty() && (alone || shrinks);
     if (response.per_axis[0].empty())
       response.per_axis = carried_to_extent_points(response.of_mesh.per_axis);
     if (moves_all && response.per_smallest_scale[0].empty())
@@ -1330,7 +1334,7 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
     // a rescale follows an iterated solve; otherwise the same kind again
     const bool next_first_step = kind == Kind::first_step || (kind == Kind::full && !is_iterated);
     if (!(error <= 0.5 * last_error) || 10 * r.repaired_vertices > mesh.points.size() ||
-        !next_box_scale(r, attempt, next_first_step, target, missed, next))
+        !next_box_scale(r, got, attempt, next_first_step, target, missed, next))
       steering = false;
     worse = !(error <= last_error);
     last_error = error;
