@@ -682,16 +682,25 @@ struct Model_resizer::Impl {
     Extent_response& response = *attempt.extent_response;
     const Vec3& at = r.box_scale;
     next = at;
-    const int smallest = int(std::min_element(at.begin(), at.end()) - at.begin());
-    const bool alone = at[(smallest + 1) % 3] > at[smallest] && at[(smallest + 2) % 3] > at[smallest];
-    const bool shrinks =
-        got.extent(smallest) > target.scale[smallest] * target.rest_extent.extent(smallest);
+    auto shrinks = [&](int a) {
+      return missed[a] && got.extent(a) > target.scale[a] * target.rest_extent.extent(a);
+    };
+    // of the scales tied for the smallest, one that shrinks, if any
+    const double least = *std::min_element(at.begin(), at.end());
+    int smallest = -1, tied = 0;
+    for (int a = 0; a < 3; ++a)
+      if (at[a] == least) {
+        ++tied;
+        if (smallest < 0 || (shrinks(a) && !shrinks(smallest))) smallest = a;
+      }
     const bool moves_all = first_step && missed[smallest] &&
-                           !response.of_mesh.per_smallest_scale.empty() && (alone || shrinks);
+                           !response.of_mesh.per_smallest_scale.empty() &&
+                           (tied == 1 || shrinks(smallest));
     if (response.per_axis[0].empty())
       response.per_axis = carried_to_extent_points(response.of_mesh.per_axis);
     if (moves_all && response.per_smallest_scale[0].empty())
       response.per_smallest_scale = carried_to_extent_points(response.of_mesh.per_smallest_scale);
+    const std::array<bool, 3> was_missed = missed;
     if (moves_all)
       for (int a = 0; a < 3; ++a) missed[a] = target.rest_extent.extent(a) > 0;
     double smallest_change = 0;
@@ -715,6 +724,7 @@ struct Model_resizer::Impl {
       // far within the tolerance: the solve, not this, sets how close it gets
       const std::optional<double> change =
           span_change(base, *slopes, wanted, 0.05 * rest, 0.01 * options.extent_tolerance * wanted);
+      if (!change && !was_missed[a]) continue;  // met, and too stiff to move with the rest
       if (!change) return false;
       next[a] = std::max(at[a] + *change, 0.05 * target.scale[a]);
       if (a == smallest) smallest_change = next[a] - at[a];
@@ -1327,7 +1337,7 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
       const double wanted = scale[a] * rest_extent.extent(a);
       const double off = std::abs(got.extent(a) - wanted) / wanted;
       missed[a] = !(off <= options.extent_tolerance);
-      if (!(off <= error)) error = off;  // NaN too
+      if (std::isnan(off) || (!std::isnan(error) && off > error)) error = off;  // NaN sticks
     }
     r.extent_met = !missed[0] && !missed[1] && !missed[2];
     if (r.extent_met) return true;
@@ -1350,15 +1360,22 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
   // the first global step at the corrected box, should the iterations fold
   std::optional<Resizing_result> first_step_met;
   if (is_iterated) {
+    Vec3 before = box_scale;
     for (int it = 0; it < options.extent_iterations; ++it) {
       const bool met = solve_at(box_scale, Kind::first_step, next);
       if (met && !folded(r)) first_step_met = r;
+      if (!met && !folded(r) && worse && it > 0) {  // the box before missed by less
+        box_scale = before;
+        break;
+      }
       if (met || folded(r) || !steering) break;
+      before = box_scale;
       box_scale = next;
     }
     // the iterated solve and its rescales start afresh
     steering = true;
     last_error = std::numeric_limits<double>::infinity();
+    worse = false;
   }
   for (int it = 0; it < options.extent_iterations; ++it) {
     const bool converged =

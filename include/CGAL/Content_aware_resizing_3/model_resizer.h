@@ -46,7 +46,8 @@ struct Resizing_options {
   /// no region target, which go where they are asked). Pulling the extreme
   /// vertices instead acts as point loads and folds tetrahedra around them.
   double extent_tolerance = 0.002;
-  /// solves allowed for meeting `extent_tolerance`
+  /// solves allowed for meeting `extent_tolerance` in each of an attempt's
+  /// loops (an iterated attempt corrects its first step, then its rescales)
   int extent_iterations = 5;
   /// attempts after a folded result (one `repair_folds` could not put
   /// right) or an unmet extent, each with 4x the smoothness and 2x the
