@@ -165,6 +165,26 @@ TEST_F(BarbellControl, NewMotionsOfTheSameRegionsOnlyReSolveAndAReSolveEqualsAFr
   EXPECT_EQ(resizer.set_region_targets({}), CAR::Update_cost::refactor);
 }
 
+// A region moved and turned pushes the rest of the barbell out along z, the
+// smallest scale of 1.2 : 1.1 : 1, so the first global step misses the
+// extent along z; that scale is also the step's uniform target, which moves
+// every axis. The Newton step that counts this meets the first step's
+// extent at once (7.7% off, then 2.6e-16 in a temporary log): one first
+// step to correct, one that meets it, and the iterated solve.
+TEST_F(BarbellControl, ANewtonStepOnTheSmallestScaleMovesEveryAxis) {
+  CAR::Model_resizer& resizer = *scene->resizer;
+  CAR::Region_target turned;
+  turned.points = scene->part("right_sphere");
+  turned.translation = {0.05, 0, -0.05};
+  turned.rotation = CAR::axis_rotation({1, 0, 0}, 5);
+  resizer.set_region_targets({turned});
+  const CAR::Resizing_result r = resizer.resize({1.2, 1.1, 1});
+  EXPECT_EQ(r.retries_used, 0);
+  EXPECT_TRUE(r.extent_met);
+  EXPECT_EQ(r.solves, 3);
+  resizer.set_region_targets({});
+}
+
 TEST_F(BarbellControl, WhatAChangeCostsIsWhatItSays) {
   CAR::Model_resizer& resizer = *scene->resizer;
   const CAR::Vec3 scale{1.5, 1, 1};
