@@ -693,6 +693,7 @@ struct Model_resizer::Impl {
         ++tied;
         if (smallest < 0 || (shrinks(a) && !shrinks(smallest))) smallest = a;
       }
+    if (smallest < 0) return false;  // a scale that is not a number
     const bool moves_all = first_step && missed[smallest] &&
                            !response.of_mesh.per_smallest_scale.empty() &&
                            (tied == 1 || shrinks(smallest));
