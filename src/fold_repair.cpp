@@ -9,6 +9,7 @@
 #include <CGAL/Content_aware_resizing_3/fold_repair.h>
 #include <CGAL/Content_aware_resizing_3/internal/deformation_energy.h>
 #include <CGAL/Content_aware_resizing_3/internal/eigen_conversions.h>
+#include <CGAL/Content_aware_resizing_3/types.h>
 
 #include <Eigen/Dense>
 
@@ -58,14 +59,20 @@ struct Mesh_volumes {
       const auto& q = m.tets[t];
       rest_volume[t] =
           signed_volume(m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]);
-      total_rest_volume += rest_volume[t];
     }
   }
   const Protective_mesh& mesh;
   internal::Vertex_tetrahedra incident;
   std::vector<double> rest_volume;
-  double total_rest_volume = 0;
 };
+
+// the smallest of the deformed box's extents over the mesh's box's
+double smallest_box_scale(const Protective_mesh& mesh, const std::vector<Vec3>& x) {
+  if (x.empty()) return 0;  // no tetrahedra either: nothing to lift
+  const Axis_box deformed = bounding_box(x);
+  return std::min({deformed.extent(0) / mesh.box.extent(0), deformed.extent(1) / mesh.box.extent(1),
+                   deformed.extent(2) / mesh.box.extent(2)});
+}
 
 // One repair of `x`
 class Repair {
@@ -73,10 +80,12 @@ class Repair {
   Repair(const Mesh_volumes& data, std::vector<Vec3>& x, const Fold_repair_options& o)
       : m_mesh(data.mesh), m_x(x), m_options(o), m_incident(data.incident),
         m_rest_volume(data.rest_volume), m_in_set(data.mesh.points.size(), false) {
-    double deformed = 0;
-    for (std::size_t t = 0; t < m_mesh.tets.size(); ++t)
-      deformed += volume(t);  // the box's volume, folds or not
-    m_floor = o.det_floor * deformed / data.total_rest_volume;
+    // A part the solve keeps in shape scales by the box's smallest scale s,
+    // so its det J is near s^3: the floor is a fraction of that. A fraction
+    // of the mean det J (18 in bunny00 Loop 1's box at 3.4 : 5.4 : 1) put
+    // the stiff parts themselves below it, and lifting them moved 1435
+    // vertices (18 ms); 108 put its 36 inverted tetrahedra right
+    m_floor = o.det_floor * std::pow(smallest_box_scale(m_mesh, x), 3);
   }
 
   /// the tetrahedra with det J <= 0 (or not a number), and the smallest det

@@ -1297,8 +1297,9 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
   // changes axis), so: not if the model barely follows the box (bunny00 at
   // contrast 1000: 0.04 of the box's stretch in x, so a box 14 times wider),
   // nor once a step has not halved the extent's error or needed a repair of
-  // a tenth of the mesh (bunny00 Loop 1 at 1.2 : 1.3 : 1: a repair of 1435 of
-  // 8246 vertices moved the extent by 1% at every box). A retry follows.
+  // a tenth of the mesh (with the repair's floor at a tenth of the mean det
+  // J, bunny00 Loop 1 at 1.2 : 1.3 : 1: a repair of 1435 of 8246 vertices
+  // moved the extent by 1% at every box). A retry follows.
   bool steering = true;
   double last_error = std::numeric_limits<double>::infinity();
   bool worse = false;  // whether the last solve missed the extent by more than the one before

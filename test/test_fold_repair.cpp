@@ -126,6 +126,38 @@ TEST_F(Cube_mesh, AFoldIsPutRightByMovingOnlyVerticesNearIt) {
   EXPECT_EQ(moved, r.moved_vertices);
 }
 
+// A box grown 5 x 5 x 1 around a column kept at its rest size (det J 1,
+// the mean 25), as a stiff part is in a stretched protective mesh: a fold
+// in the column is put right by moving vertices near it, not the column. A
+// floor of a tenth of the mean det J, as the repair had, is above the
+// column's det J: lifting it moves many more.
+TEST_F(Cube_mesh, AFoldInAGrownBoxIsPutRightWithoutLiftingItsStiffPart) {
+  // slope 1 on the middle [0.35, 0.65], the rest stretched to an extent of 5
+  const auto grown = [](double t) {
+    const double k = (5 - 0.3) / 0.7;
+    return t < 0.35 ? k * t : t < 0.65 ? 0.35 * k + (t - 0.35) : 0.35 * k + 0.3 + k * (t - 0.65);
+  };
+  std::vector<CAR::Vec3> x = mesh->points;
+  for (CAR::Vec3& p : x) p = {grown(p[0]), grown(p[1]), p[2]};
+  const auto [v, w] = interior_vertex_and_neighbour({0.5, 0.5, 0.5});
+  for (int c = 0; c < 3; ++c) x[v][c] += 1.6 * (x[w][c] - x[v][c]);
+  ASSERT_GT(inverted(x), 0u);
+  const std::vector<CAR::Vec3> damaged = x;
+
+  const CAR::Fold_repair_result r = CAR::repair_folds(*mesh, x);
+  EXPECT_TRUE(r.repaired);
+  EXPECT_EQ(inverted(x), 0u);
+
+  std::vector<CAR::Vec3> lifted = damaged;
+  CAR::Fold_repair_options mean_floor;
+  mean_floor.det_floor = 0.1 * 25;  // the box's smallest scale is 1
+  const CAR::Fold_repair_result high = CAR::repair_folds(*mesh, lifted, mean_floor);
+  std::cout << "moved " << r.moved_vertices << " vertices; with a tenth of the mean det J as "
+            << "the floor " << high.moved_vertices << "\n";
+  EXPECT_TRUE(high.repaired);
+  EXPECT_GT(high.moved_vertices, 4 * r.moved_vertices);  // 112 against 13 when written
+}
+
 TEST_F(Cube_mesh, ABoxFaceVertexSlidesInItsFaceOnly) {
   std::vector<CAR::Vec3> x = scaled();
   // a vertex on the face x = 0 (on no other face), slid along y past its
@@ -199,10 +231,10 @@ TEST_F(Cube_mesh, OneRepairerRepairsManyDeformationsAsFreshRepairsDo) {
   const auto [v, w] = interior_vertex_and_neighbour({0.5, 0.5, 0.5});
   const auto [u, z] = interior_vertex_and_neighbour({0.3, 0.6, 0.4});
   bool grew = false;
-  // a floor above the mean det J, which the inverted tetrahedra's own
-  // vertices cannot lift their neighbours to: the set grows
+  // a floor above the scaled cube's det J (1.8), which the inverted
+  // tetrahedra's own vertices cannot lift their neighbours to: the set grows
   CAR::Fold_repair_options high_floor;
-  high_floor.det_floor = 1.5;
+  high_floor.det_floor = 3;
   for (const auto& [push, options] : {std::pair{1.3, CAR::Fold_repair_options{}},
                                       {1.6, CAR::Fold_repair_options{}},
                                       {2.0, CAR::Fold_repair_options{}}, {1.6, high_floor}}) {

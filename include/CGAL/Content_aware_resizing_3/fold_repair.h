@@ -22,9 +22,10 @@ namespace Content_aware_resizing_3 {
 /// Options of `repair_folds()`.
 struct Fold_repair_options {
   /// the det J the repair lifts every tetrahedron around a moved vertex
-  /// towards, as a fraction of the mean det J of the deformed mesh (its
-  /// volume over the rest volume); a repaired tetrahedron ends with det J > 0,
-  /// not necessarily this much
+  /// towards, as a fraction of s^3, s the smallest of the deformed box's
+  /// scales (its extents over the mesh's box's): the det J of a part
+  /// scaled uniformly by s, as a part kept in shape is. A repaired
+  /// tetrahedron ends with det J > 0, not necessarily this much
   double det_floor = 0.1;
   /// times the moved set may grow when the inverted tetrahedra's own
   /// vertices are not enough, each time by the neighbours of the vertices
