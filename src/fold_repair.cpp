@@ -50,6 +50,13 @@ Linear_det det_of_vertex(const Protective_mesh& mesh, const std::vector<Vec3>& x
   return d;
 }
 
+// the bounding box of `x` at `vertices`
+Axis_box box_of(const std::vector<Vec3>& x, const std::vector<std::size_t>& vertices) {
+  std::vector<Vec3> points;
+  for (std::size_t v : vertices) points.push_back(x[v]);
+  return bounding_box(points);
+}
+
 // what the repairs of one mesh share
 struct Mesh_volumes {
   explicit Mesh_volumes(const Protective_mesh& m)
@@ -60,19 +67,30 @@ struct Mesh_volumes {
       rest_volume[t] =
           signed_volume(m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]);
     }
+    // the box is measured on its faces' vertices, which keep the face's
+    // coordinate, so that a folded vertex poking out cannot widen it (all
+    // vertices if none is marked on a face)
+    for (std::size_t v = 0; v < m.points.size(); ++v)
+      if (v < m.box_faces.size() && m.box_faces[v] != 0) frame.push_back(v);
+    if (frame.empty())
+      for (std::size_t v = 0; v < m.points.size(); ++v) frame.push_back(v);
+    if (!frame.empty()) rest_box = box_of(m.points, frame);
+  }
+  /// the smallest of the box's scales in `x` (not a number or not positive
+  /// if there is no such box)
+  double smallest_box_scale(const std::vector<Vec3>& x) const {
+    if (frame.empty()) return 0;
+    const Axis_box deformed = box_of(x, frame);
+    return std::min({deformed.extent(0) / rest_box.extent(0),
+                     deformed.extent(1) / rest_box.extent(1),
+                     deformed.extent(2) / rest_box.extent(2)});
   }
   const Protective_mesh& mesh;
   internal::Vertex_tetrahedra incident;
   std::vector<double> rest_volume;
+  std::vector<std::size_t> frame;  // the vertices the box is measured on
+  Axis_box rest_box;
 };
-
-// the smallest of the deformed box's extents over the mesh's box's
-double smallest_box_scale(const Protective_mesh& mesh, const std::vector<Vec3>& x) {
-  if (x.empty()) return 0;  // no tetrahedra either: nothing to lift
-  const Axis_box deformed = bounding_box(x);
-  return std::min({deformed.extent(0) / mesh.box.extent(0), deformed.extent(1) / mesh.box.extent(1),
-                   deformed.extent(2) / mesh.box.extent(2)});
-}
 
 // One repair of `x`
 class Repair {
@@ -80,13 +98,19 @@ class Repair {
   Repair(const Mesh_volumes& data, std::vector<Vec3>& x, const Fold_repair_options& o)
       : m_mesh(data.mesh), m_x(x), m_options(o), m_incident(data.incident),
         m_rest_volume(data.rest_volume), m_in_set(data.mesh.points.size(), false) {
-    // A part the solve keeps in shape scales by the box's smallest scale s,
-    // so its det J is near s^3: the floor is a fraction of that. A fraction
-    // of the mean det J (18 in bunny00 Loop 1's box at 3.4 : 5.4 : 1) put
-    // the stiff parts themselves below it, and lifting them moved 1435
-    // vertices (18 ms); 108 put its 36 inverted tetrahedra right
-    m_floor = o.det_floor * std::pow(smallest_box_scale(m_mesh, x), 3);
+    // A part the solve keeps in shape scales by the box's smallest scale s
+    // (or by a region's smaller scale), so its det J is near s^3: the floor
+    // is a fraction of that. A fraction of the mean det J (18 in bunny00
+    // Loop 1's box at 3.4 : 5.4 : 1) put the stiff parts themselves below
+    // it, and lifting them moved 1435 vertices (18 ms); 108 put its 36
+    // inverted tetrahedra right
+    const double s = std::min(data.smallest_box_scale(x), o.smallest_part_scale);
+    m_floor = o.det_floor * s * s * s;
   }
+
+  /// whether the floor is a positive number (it is not without a box, or
+  /// with a position that is not a number on the box)
+  bool has_floor() const { return m_floor > 0 && std::isfinite(m_floor); }
 
   /// the tetrahedra with det J <= 0 (or not a number), and the smallest det
   /// J (NaN if one is not a number)
@@ -277,6 +301,11 @@ Fold_repair_result Fold_repairer::repair(std::vector<Vec3>& positions,
     result.repaired = true;
     return result;
   }
+  // a position that is not a number is never moved: nothing to try
+  const bool finite = std::all_of(positions.begin(), positions.end(), [](const Vec3& p) {
+    return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
+  });
+  if (!finite || !repair.has_floor()) return result;
   const std::vector<Vec3> original = positions;
   const double min_det_before = result.min_det_J;
   // the sweeps only look at the tetrahedra around the set: check them all

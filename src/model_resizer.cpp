@@ -511,9 +511,10 @@ struct Model_resizer::Impl {
   mutable std::vector<std::string> kept_factorisations;
   // The retries' solvers, each built by the first resize() that needs it and
   // kept for the next targets until a setter changes the settings: a model
-  // too stiff to follow the box at the full contrast (bunny00 Loop 1) retries
-  // on most targets, and each retry factorised its system again (its first
-  // target 889 ms, the next re-solves 131-134 ms; bench/RESULTS.md). Like
+  // too stiff to follow the box at the full contrast retries on many
+  // targets, and each retry factorised its system again (bunny00 Loop 1,
+  // then retrying: its first target 889 ms, the next re-solves 131-134 ms;
+  // bench/RESULTS.md). Like
   // the solvers, which keep their factorisations' workspaces, resize() is
   // not for concurrent calls.
   mutable std::vector<std::unique_ptr<Attempt_solver>> retry_solvers;  // by attempt - 1
@@ -747,7 +748,10 @@ struct Model_resizer::Impl {
     if (!options.repair_folds || r.mesh.inverted_tets == 0 || mirrored) return;
     const auto t0 = std::chrono::steady_clock::now();
     if (!fold_repairer) fold_repairer.emplace(mesh);
-    const Fold_repair_result repair = fold_repairer->repair(r.mesh.positions);
+    Fold_repair_options o;
+    for (const Region_target& target : region_targets)
+      o.smallest_part_scale = std::min(o.smallest_part_scale, target.scale);
+    const Fold_repair_result repair = fold_repairer->repair(r.mesh.positions, o);
     if (repair.repaired) {
       log("fold repair: " + std::to_string(repair.inverted_before) +
           " inverted tetrahedra put right by moving " + std::to_string(repair.moved_vertices) +

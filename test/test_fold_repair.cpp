@@ -126,27 +126,37 @@ TEST_F(Cube_mesh, AFoldIsPutRightByMovingOnlyVerticesNearIt) {
   EXPECT_EQ(moved, r.moved_vertices);
 }
 
-// A box grown 5 x 5 x 1 around a column kept at its rest size (det J 1,
-// the mean 25), as a stiff part is in a stretched protective mesh: a fold
-// in the column is put right by moving vertices near it, not the column. A
-// floor of a tenth of the mean det J, as the repair had, is above the
-// column's det J: lifting it moves many more.
-TEST_F(Cube_mesh, AFoldInAGrownBoxIsPutRightWithoutLiftingItsStiffPart) {
-  // slope 1 on the middle [0.35, 0.65], the rest stretched to an extent of 5
-  const auto grown = [](double t) {
-    const double k = (5 - 0.3) / 0.7;
-    return t < 0.35 ? k * t : t < 0.65 ? 0.35 * k + (t - 0.35) : 0.35 * k + 0.3 + k * (t - 0.65);
+// The cube grown to 5 x 5 x 1 around the column x, y in [0.35, 0.65],
+// which is scaled by `column` in x and y, with a vertex in the middle of
+// the column pushed through its neighbour: tetrahedra there turn over.
+std::vector<CAR::Vec3> fold_in_a_grown_box(const CAR::Protective_mesh& mesh, double column,
+                                           std::pair<std::size_t, std::size_t> pushed) {
+  const double k = (5 - 0.3 * column) / 0.7;  // the slope outside the column
+  const auto grown = [&](double t) {
+    return t < 0.35 ? k * t : t < 0.65 ? 0.35 * k + column * (t - 0.35)
+                                       : 0.35 * k + 0.3 * column + k * (t - 0.65);
   };
-  std::vector<CAR::Vec3> x = mesh->points;
+  std::vector<CAR::Vec3> x = mesh.points;
   for (CAR::Vec3& p : x) p = {grown(p[0]), grown(p[1]), p[2]};
-  const auto [v, w] = interior_vertex_and_neighbour({0.5, 0.5, 0.5});
+  const auto [v, w] = pushed;
   for (int c = 0; c < 3; ++c) x[v][c] += 1.6 * (x[w][c] - x[v][c]);
+  return x;
+}
+
+// The column kept at its rest size (det J 1, the mean 25), as a stiff part
+// is in a stretched protective mesh: the fold is put right by moving a few
+// vertices, not the column. A floor of a tenth of the mean det J, as the
+// repair had, is above the column's det J: lifting it moves many more.
+TEST_F(Cube_mesh, AFoldInAGrownBoxIsPutRightWithoutLiftingItsStiffPart) {
+  const auto pushed = interior_vertex_and_neighbour({0.5, 0.5, 0.5});
+  std::vector<CAR::Vec3> x = fold_in_a_grown_box(*mesh, 1, pushed);
   ASSERT_GT(inverted(x), 0u);
   const std::vector<CAR::Vec3> damaged = x;
 
   const CAR::Fold_repair_result r = CAR::repair_folds(*mesh, x);
   EXPECT_TRUE(r.repaired);
   EXPECT_EQ(inverted(x), 0u);
+  EXPECT_LE(r.moved_vertices, 30u);  // 13 when written, 112 with the mean's floor
 
   std::vector<CAR::Vec3> lifted = damaged;
   CAR::Fold_repair_options mean_floor;
@@ -155,7 +165,26 @@ TEST_F(Cube_mesh, AFoldInAGrownBoxIsPutRightWithoutLiftingItsStiffPart) {
   std::cout << "moved " << r.moved_vertices << " vertices; with a tenth of the mean det J as "
             << "the floor " << high.moved_vertices << "\n";
   EXPECT_TRUE(high.repaired);
-  EXPECT_GT(high.moved_vertices, 4 * r.moved_vertices);  // 112 against 13 when written
+  EXPECT_GT(high.moved_vertices, 4 * r.moved_vertices);
+}
+
+// A column scaled down to 0.25 in x and y (det J 0.0625), as a region scaled
+// down on request is: told its scale, the repair lifts towards a tenth of
+// its det J, and moves fewer vertices than with the box's floor (0.1).
+TEST_F(Cube_mesh, AFoldInARegionScaledDownIsPutRightWithoutLiftingTheRegion) {
+  const auto pushed = interior_vertex_and_neighbour({0.5, 0.5, 0.5});
+  const std::vector<CAR::Vec3> damaged = fold_in_a_grown_box(*mesh, 0.25, pushed);
+  ASSERT_GT(inverted(damaged), 0u);
+  std::vector<CAR::Vec3> told = damaged, untold = damaged;
+  CAR::Fold_repair_options region;
+  region.smallest_part_scale = 0.25;
+  const CAR::Fold_repair_result r = CAR::repair_folds(*mesh, told, region);
+  const CAR::Fold_repair_result box = CAR::repair_folds(*mesh, untold);
+  std::cout << "moved " << r.moved_vertices << " vertices; with the box's floor "
+            << box.moved_vertices << "\n";
+  EXPECT_TRUE(r.repaired);
+  EXPECT_EQ(inverted(told), 0u);
+  EXPECT_LT(r.moved_vertices, box.moved_vertices);  // 40 against 84 when written
 }
 
 TEST_F(Cube_mesh, ABoxFaceVertexSlidesInItsFaceOnly) {

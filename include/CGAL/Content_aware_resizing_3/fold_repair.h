@@ -12,6 +12,7 @@
 #include <CGAL/Content_aware_resizing_3/protective_mesh.h>
 
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -22,11 +23,17 @@ namespace Content_aware_resizing_3 {
 /// Options of `repair_folds()`.
 struct Fold_repair_options {
   /// the det J the repair lifts every tetrahedron around a moved vertex
-  /// towards, as a fraction of s^3, s the smallest of the deformed box's
-  /// scales (its extents over the mesh's box's): the det J of a part
-  /// scaled uniformly by s, as a part kept in shape is. A repaired
-  /// tetrahedron ends with det J > 0, not necessarily this much
+  /// towards, as a fraction of s^3: the det J of a part scaled uniformly by
+  /// s, as a part kept in shape is. s is the smallest of the box's scales,
+  /// the extents of the positions of the mesh's box-face vertices (of all
+  /// its vertices if none is on a face) over those of its points, or
+  /// `smallest_part_scale` if that is smaller. A repaired tetrahedron ends
+  /// with det J > 0, not necessarily this much
   double det_floor = 0.1;
+  /// the scale of the smallest part kept in shape, where it is below the
+  /// box's (a region scaled down on request, whose det J is its scale
+  /// cubed)
+  double smallest_part_scale = std::numeric_limits<double>::infinity();
   /// times the moved set may grow when the inverted tetrahedra's own
   /// vertices are not enough, each time by the neighbours of the vertices
   /// of its tetrahedra still below the floor (up to two rings)
@@ -65,7 +72,8 @@ struct Fold_repair_result {
 /// `options.max_rings` times.
 ///
 /// If the repair cannot make every tetrahedron positive within the limits
-/// of `options`, `positions` is left as it was and `repaired` is false.
+/// of `options`, or a position is not a number, or the box has no extent
+/// along an axis, `positions` is left as it was and `repaired` is false.
 /// @pre `positions.size() == mesh.points.size()` (else `std::invalid_argument`)
 Fold_repair_result repair_folds(const Protective_mesh& mesh, std::vector<Vec3>& positions,
                                 const Fold_repair_options& options = {});
