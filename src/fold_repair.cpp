@@ -14,6 +14,7 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -50,13 +51,6 @@ Linear_det det_of_vertex(const Protective_mesh& mesh, const std::vector<Vec3>& x
   return d;
 }
 
-// the bounding box of `x` at `vertices`
-Axis_box box_of(const std::vector<Vec3>& x, const std::vector<std::size_t>& vertices) {
-  std::vector<Vec3> points;
-  for (std::size_t v : vertices) points.push_back(x[v]);
-  return bounding_box(points);
-}
-
 // what the repairs of one mesh share
 struct Mesh_volumes {
   explicit Mesh_volumes(const Protective_mesh& m)
@@ -67,29 +61,53 @@ struct Mesh_volumes {
       rest_volume[t] =
           signed_volume(m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]);
     }
-    // the box is measured on its faces' vertices, which keep the face's
-    // coordinate, so that a folded vertex poking out cannot widen it (all
-    // vertices if none is marked on a face)
-    for (std::size_t v = 0; v < m.points.size(); ++v)
-      if (v < m.box_faces.size() && m.box_faces[v] != 0) frame.push_back(v);
-    if (frame.empty())
-      for (std::size_t v = 0; v < m.points.size(); ++v) frame.push_back(v);
-    if (!frame.empty()) rest_box = box_of(m.points, frame);
+    for (int a = 0; a < 3; ++a) {
+      for (std::size_t v = 0; v < m.points.size(); ++v) {
+        if (m.on_min_face(v, a)) on_min[a].push_back(v);
+        if (m.on_max_face(v, a)) on_max[a].push_back(v);
+      }
+      if (on_min[a].empty() || on_max[a].empty()) on_min[a] = on_max[a] = all_vertices();
+    }
+    rest_extent = extents(m.points);
   }
-  /// the smallest of the box's scales in `x` (not a number or not positive
-  /// if there is no such box)
+  /// the smallest of the box's scales in `x` (not a number if the mesh's
+  /// box has no extent along an axis, or an extent is not a number)
   double smallest_box_scale(const std::vector<Vec3>& x) const {
-    if (frame.empty()) return 0;
-    const Axis_box deformed = box_of(x, frame);
-    return std::min({deformed.extent(0) / rest_box.extent(0),
-                     deformed.extent(1) / rest_box.extent(1),
-                     deformed.extent(2) / rest_box.extent(2)});
+    const Vec3 deformed = extents(x);
+    double smallest = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a) {
+      const double s = rest_extent[a] > 0 ? deformed[a] / rest_extent[a] : std::nan("");
+      if (!(s >= smallest)) smallest = s;  // NaN sticks
+      if (std::isnan(smallest)) break;
+    }
+    return smallest;
   }
   const Protective_mesh& mesh;
   internal::Vertex_tetrahedra incident;
   std::vector<double> rest_volume;
-  std::vector<std::size_t> frame;  // the vertices the box is measured on
-  Axis_box rest_box;
+
+ private:
+  std::vector<std::size_t> all_vertices() const {
+    std::vector<std::size_t> all(mesh.points.size());
+    for (std::size_t v = 0; v < all.size(); ++v) all[v] = v;
+    return all;
+  }
+  // The box's extents in `x`, each measured on the vertices of the box's
+  // two faces normal to it, which the solve and the repair keep on their
+  // plane (on all vertices for an axis without both faces marked): a
+  // folded interior vertex poking out of the box does not widen it
+  Vec3 extents(const std::vector<Vec3>& x) const {
+    Vec3 e;
+    for (int a = 0; a < 3; ++a) {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (std::size_t v : on_min[a]) lo = std::min(lo, x[v][a]);
+      for (std::size_t v : on_max[a]) hi = std::max(hi, x[v][a]);
+      e[a] = hi - lo;
+    }
+    return e;
+  }
+  std::array<std::vector<std::size_t>, 3> on_min, on_max;
+  Vec3 rest_extent{};
 };
 
 // One repair of `x`
@@ -104,12 +122,13 @@ class Repair {
     // Loop 1's box at 3.4 : 5.4 : 1) put the stiff parts themselves below
     // it, and lifting them moved 1435 vertices (18 ms); 108 put its 36
     // inverted tetrahedra right
-    const double s = std::min(data.smallest_box_scale(x), o.smallest_part_scale);
+    const double box = data.smallest_box_scale(x);
+    const double s = std::isnan(box) ? box : std::min(box, o.smallest_part_scale);
     m_floor = o.det_floor * s * s * s;
   }
 
-  /// whether the floor is a positive number (it is not without a box, or
-  /// with a position that is not a number on the box)
+  /// whether the floor is a positive number (it is not for a box without
+  /// extent along an axis, or squeezed flat)
   bool has_floor() const { return m_floor > 0 && std::isfinite(m_floor); }
 
   /// the tetrahedra with det J <= 0 (or not a number), and the smallest det
@@ -286,13 +305,20 @@ Fold_repair_result repair_folds(const Protective_mesh& mesh, std::vector<Vec3>& 
   return Fold_repairer(mesh).repair(positions, options);
 }
 
-Fold_repairer::Fold_repairer(const Protective_mesh& mesh)
-    : m_mesh(std::make_shared<const Mesh_data>(mesh)) {}
+Fold_repairer::Fold_repairer(const Protective_mesh& mesh) {
+  if (mesh.box_faces.size() != mesh.points.size())
+    throw std::invalid_argument("fold repair: one box-face mark per mesh vertex expected");
+  m_mesh = std::make_shared<const Mesh_data>(mesh);
+}
 
 Fold_repair_result Fold_repairer::repair(std::vector<Vec3>& positions,
                                          const Fold_repair_options& options) const {
   if (positions.size() != m_mesh->mesh.points.size())
     throw std::invalid_argument("fold repair: one position per mesh vertex expected");
+  if (!(options.det_floor > 0 && std::isfinite(options.det_floor)) ||
+      !(options.smallest_part_scale > 0))
+    throw std::invalid_argument(
+        "fold repair: the floor and the smallest part's scale must be positive");
   Fold_repair_result result;
   Repair repair(*m_mesh, positions, options);
   const std::vector<std::size_t> bad = repair.inverted(result.min_det_J);
@@ -301,7 +327,7 @@ Fold_repair_result Fold_repairer::repair(std::vector<Vec3>& positions,
     result.repaired = true;
     return result;
   }
-  // a position that is not a number is never moved: nothing to try
+  // a position that is not finite is never moved: nothing to try
   const bool finite = std::all_of(positions.begin(), positions.end(), [](const Vec3& p) {
     return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
   });

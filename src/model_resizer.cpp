@@ -514,9 +514,8 @@ struct Model_resizer::Impl {
   // too stiff to follow the box at the full contrast retries on many
   // targets, and each retry factorised its system again (bunny00 Loop 1,
   // then retrying: its first target 889 ms, the next re-solves 131-134 ms;
-  // bench/RESULTS.md). Like
-  // the solvers, which keep their factorisations' workspaces, resize() is
-  // not for concurrent calls.
+  // bench/RESULTS.md). Like the solvers, which keep their factorisations'
+  // workspaces, resize() is not for concurrent calls.
   mutable std::vector<std::unique_ptr<Attempt_solver>> retry_solvers;  // by attempt - 1
   const Attempt_solver& retry_solver(int attempt) const {
     if (retry_solvers.size() < std::size_t(attempt)) retry_solvers.resize(std::size_t(attempt));

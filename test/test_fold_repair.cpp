@@ -10,7 +10,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <iostream>
+#include <limits>
 #include <set>
 #include <utility>
 
@@ -126,6 +128,8 @@ TEST_F(Cube_mesh, AFoldIsPutRightByMovingOnlyVerticesNearIt) {
   EXPECT_EQ(moved, r.moved_vertices);
 }
 
+namespace {
+
 // The cube grown to 5 x 5 x 1 around the column x, y in [0.35, 0.65],
 // which is scaled by `column` in x and y, with a vertex in the middle of
 // the column pushed through its neighbour: tetrahedra there turn over.
@@ -142,6 +146,8 @@ std::vector<CAR::Vec3> fold_in_a_grown_box(const CAR::Protective_mesh& mesh, dou
   for (int c = 0; c < 3; ++c) x[v][c] += 1.6 * (x[w][c] - x[v][c]);
   return x;
 }
+
+}  // namespace
 
 // The column kept at its rest size (det J 1, the mean 25), as a stiff part
 // is in a stretched protective mesh: the fold is put right by moving a few
@@ -168,23 +174,42 @@ TEST_F(Cube_mesh, AFoldInAGrownBoxIsPutRightWithoutLiftingItsStiffPart) {
   EXPECT_GT(high.moved_vertices, 4 * r.moved_vertices);
 }
 
-// A column scaled down to 0.25 in x and y (det J 0.0625), as a region scaled
-// down on request is: told its scale, the repair lifts towards a tenth of
-// its det J, and moves fewer vertices than with the box's floor (0.1).
-TEST_F(Cube_mesh, AFoldInARegionScaledDownIsPutRightWithoutLiftingTheRegion) {
+// A column scaled down to 0.25 in x and y (det J 0.0625), below the box's
+// floor (0.1), as a region scaled down on request is: told a part's scale
+// whose det J is the column's, the repair lifts towards a tenth of it and
+// moves fewer vertices.
+TEST_F(Cube_mesh, AFoldInARegionScaledDownMovesFewerVerticesWhenToldItsScale) {
   const auto pushed = interior_vertex_and_neighbour({0.5, 0.5, 0.5});
   const std::vector<CAR::Vec3> damaged = fold_in_a_grown_box(*mesh, 0.25, pushed);
   ASSERT_GT(inverted(damaged), 0u);
   std::vector<CAR::Vec3> told = damaged, untold = damaged;
   CAR::Fold_repair_options region;
-  region.smallest_part_scale = 0.25;
+  region.smallest_part_scale = std::cbrt(0.25 * 0.25);
   const CAR::Fold_repair_result r = CAR::repair_folds(*mesh, told, region);
   const CAR::Fold_repair_result box = CAR::repair_folds(*mesh, untold);
   std::cout << "moved " << r.moved_vertices << " vertices; with the box's floor "
             << box.moved_vertices << "\n";
   EXPECT_TRUE(r.repaired);
   EXPECT_EQ(inverted(told), 0u);
-  EXPECT_LT(r.moved_vertices, box.moved_vertices);  // 40 against 84 when written
+  EXPECT_LT(r.moved_vertices, box.moved_vertices);
+}
+
+// The box is measured on its face vertices: an interior vertex pushed far
+// out of the box (a fold) does not widen it, so the floor stays 0.1 (y is
+// the cube's smallest scale, 1), as when the smallest scale is given as 1.
+TEST_F(Cube_mesh, AVertexPushedOutOfTheBoxDoesNotRaiseTheFloor) {
+  std::vector<CAR::Vec3> x = scaled();
+  const auto [v, w] = interior_vertex_and_neighbour({0.5, 0.5, 0.5});
+  x[v][1] = 3;
+  ASSERT_GT(inverted(x), 0u);
+  std::vector<CAR::Vec3> given = x;
+  CAR::Fold_repair_options one;
+  one.smallest_part_scale = 1;
+  const CAR::Fold_repair_result r = CAR::repair_folds(*mesh, x);
+  const CAR::Fold_repair_result expected = CAR::repair_folds(*mesh, given, one);
+  EXPECT_TRUE(r.repaired);
+  EXPECT_EQ(r.moved_vertices, expected.moved_vertices);
+  EXPECT_EQ(x, given);
 }
 
 TEST_F(Cube_mesh, ABoxFaceVertexSlidesInItsFaceOnly) {
@@ -301,9 +326,34 @@ TEST_F(Cube_mesh, OneRepairerRepairsManyDeformationsAsFreshRepairsDo) {
   EXPECT_EQ(repairer.repair(untouched).min_det_J, smallest_det(untouched));
   std::vector<CAR::Vec3> not_a_number = scaled();
   not_a_number[v][0] = std::nan("");
+  const std::vector<CAR::Vec3> kept = not_a_number;
   const CAR::Fold_repair_result given_up = repairer.repair(not_a_number);
   EXPECT_FALSE(given_up.repaired);
   EXPECT_TRUE(std::isnan(given_up.min_det_J));
+  EXPECT_EQ(given_up.moved_vertices, 0u);
+  EXPECT_TRUE(std::equal(not_a_number.begin(), not_a_number.end(), kept.begin(),
+                         [](const CAR::Vec3& a, const CAR::Vec3& b) {
+                           return std::memcmp(&a, &b, sizeof a) == 0;
+                         }));
+  std::vector<CAR::Vec3> infinite = scaled();
+  infinite[v][1] = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(repairer.repair(infinite).repaired);
+  EXPECT_EQ(infinite[v][1], std::numeric_limits<double>::infinity());
+}
+
+// Options and meshes the repair cannot use are refused, not half used.
+TEST_F(Cube_mesh, ARepairRefusesAFloorOrScaleThatIsNotPositiveAndAMeshWithoutFaceMarks) {
+  std::vector<CAR::Vec3> x = scaled();
+  for (const auto& [floor, part] :
+       {std::pair{0.0, 1.0}, {-0.1, 1.0}, {std::nan(""), 1.0}, {0.1, 0.0}, {0.1, std::nan("")}}) {
+    CAR::Fold_repair_options o;
+    o.det_floor = floor;
+    o.smallest_part_scale = part;
+    EXPECT_THROW(CAR::repair_folds(*mesh, x, o), std::invalid_argument) << floor << " " << part;
+  }
+  CAR::Protective_mesh unmarked = *mesh;
+  unmarked.box_faces.clear();
+  EXPECT_THROW(CAR::Fold_repairer{unmarked}, std::invalid_argument);
 }
 
 // In the resizer: where a repair acts, the result is fold-free, a fresh
@@ -377,4 +427,24 @@ TEST(Retry_solvers, AreFactorisedOnceAndGiveWhatAFreshResizerGives) {
   factorised = 0;
   EXPECT_EQ(resizer.resize(first).points, a.points);
   EXPECT_EQ(factorised, a.retries_used);
+}
+
+// In the resizer, a region target scaled below the box's smallest scale
+// lowers the repair's floor to a tenth of its det J, so the first attempt's
+// repair puts the fold right. With the box's floor (the region's scale not
+// passed) the repair did not, and both targets retried once when written.
+TEST(Fold_repair_in_resizing, ARegionScaledDownLowersTheFloor) {
+  Stiff_barbell barbell;
+  CAR::Model_resizer resizer = barbell.resizer();
+  for (const auto& [scale, shrink] :
+       {std::pair{CAR::Vec3{2.5, 1.2, 1}, 0.3}, {CAR::Vec3{1.2, 1.4, 1}, 0.2}}) {
+    CAR::Region_target shrunk;
+    shrunk.points = barbell.scene.part_vertices("left_sphere");
+    shrunk.scale = shrink;
+    resizer.set_region_targets({shrunk});
+    const CAR::Resizing_result r = resizer.resize(scale);
+    EXPECT_TRUE(r.extent_met) << "region scale " << shrink;
+    EXPECT_EQ(r.retries_used, 0) << "region scale " << shrink;
+    EXPECT_GT(r.repaired_vertices, 0u) << "region scale " << shrink;
+  }
 }

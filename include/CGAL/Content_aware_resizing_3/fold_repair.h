@@ -23,16 +23,18 @@ namespace Content_aware_resizing_3 {
 /// Options of `repair_folds()`.
 struct Fold_repair_options {
   /// the det J the repair lifts every tetrahedron around a moved vertex
-  /// towards, as a fraction of s^3: the det J of a part scaled uniformly by
-  /// s, as a part kept in shape is. s is the smallest of the box's scales,
-  /// the extents of the positions of the mesh's box-face vertices (of all
-  /// its vertices if none is on a face) over those of its points, or
-  /// `smallest_part_scale` if that is smaller. A repaired tetrahedron ends
-  /// with det J > 0, not necessarily this much
+  /// towards, as a fraction of s^3 (> 0): the det J of a part scaled
+  /// uniformly by s, as a part kept in shape is. s is the smallest of the
+  /// box's scales, or `smallest_part_scale` if that is smaller. The box's
+  /// extent along an axis is measured on the vertices of its two faces
+  /// normal to it (on all vertices if the mesh marks no vertex on one of
+  /// them). The floor is the same for every tetrahedron. A repaired
+  /// tetrahedron ends with det J > 0, not necessarily this much
   double det_floor = 0.1;
-  /// the scale of the smallest part kept in shape, where it is below the
-  /// box's (a region scaled down on request, whose det J is its scale
-  /// cubed)
+  /// the scale of the smallest part kept in shape where it is below the
+  /// box's, such as a region scaled down on request, whose det J is its
+  /// scale cubed (> 0; infinity: no part below the box's). It lowers the
+  /// floor everywhere, so folds far from that part end flatter too
   double smallest_part_scale = std::numeric_limits<double>::infinity();
   /// times the moved set may grow when the inverted tetrahedra's own
   /// vertices are not enough, each time by the neighbours of the vertices
@@ -72,9 +74,12 @@ struct Fold_repair_result {
 /// `options.max_rings` times.
 ///
 /// If the repair cannot make every tetrahedron positive within the limits
-/// of `options`, or a position is not a number, or the box has no extent
-/// along an axis, `positions` is left as it was and `repaired` is false.
-/// @pre `positions.size() == mesh.points.size()` (else `std::invalid_argument`)
+/// of `options`, or a position is not finite, or the box has no extent
+/// along an axis (in `mesh` or in `positions`), `positions` is left as it
+/// was and `repaired` is false.
+/// @pre `positions.size() == mesh.points.size()`, `mesh.box_faces.size() ==
+/// mesh.points.size()`, and `options.det_floor` and
+/// `options.smallest_part_scale` positive (else `std::invalid_argument`)
 Fold_repair_result repair_folds(const Protective_mesh& mesh, std::vector<Vec3>& positions,
                                 const Fold_repair_options& options = {});
 
@@ -86,12 +91,13 @@ Fold_repair_result repair_folds(const Protective_mesh& mesh, std::vector<Vec3>& 
 /// threads at once on distinct `positions`.
 class Fold_repairer {
  public:
-  /// gathers the tetrahedra around each vertex of `mesh` and their rest volumes
+  /// gathers the tetrahedra around each vertex of `mesh`, their rest
+  /// volumes and the vertices on each box face
+  /// @pre `mesh.box_faces.size() == mesh.points.size()` (else `std::invalid_argument`)
   explicit Fold_repairer(const Protective_mesh& mesh);
   /// not from a temporary: the repairer would keep a dangling reference
   explicit Fold_repairer(const Protective_mesh&& mesh) = delete;
-  /// `repair_folds(mesh, positions, options)`
-  /// @pre `positions.size() == mesh.points.size()` (else `std::invalid_argument`)
+  /// `repair_folds(mesh, positions, options)`, with its preconditions
   Fold_repair_result repair(std::vector<Vec3>& positions,
                             const Fold_repair_options& options = {}) const;
 
