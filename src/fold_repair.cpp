@@ -117,19 +117,25 @@ class Repair {
       : m_mesh(data.mesh), m_x(x), m_options(o), m_incident(data.incident),
         m_rest_volume(data.rest_volume), m_in_set(data.mesh.points.size(), false) {
     // A part the solve keeps in shape scales by the box's smallest scale s
-    // (or by a region's smaller scale), so its det J is near s^3: the floor
-    // is a fraction of that. A fraction of the mean det J (18 in bunny00
+    // (a region by its own, if smaller), so its det J is near s^3: the
+    // floor is a fraction of that. A fraction of the mean det J (18 in bunny00
     // Loop 1's box at 3.4 : 5.4 : 1) put the stiff parts themselves below
     // it, and lifting them moved 1435 vertices (18 ms); 108 put its 36
     // inverted tetrahedra right
-    const double box = data.smallest_box_scale(x);
-    const double s = std::isnan(box) ? box : std::min(box, o.smallest_part_scale);
-    m_floor = o.det_floor * s * s * s;
+    const double s = data.smallest_box_scale(x);
+    m_floor.assign(m_mesh.tets.size(), o.det_floor * s * s * s);
+    for (const Fold_repair_part& part : o.parts) {
+      const double f = std::min(s, part.scale);
+      for (std::size_t t : part.tets) m_floor[t] = std::min(m_floor[t], o.det_floor * f * f * f);
+    }
   }
 
-  /// whether the floor is a positive number (it is not for a box without
+  /// whether every floor is a positive number (not for a box without
   /// extent along an axis, or squeezed flat)
-  bool has_floor() const { return m_floor > 0 && std::isfinite(m_floor); }
+  bool has_floor() const {
+    return std::all_of(m_floor.begin(), m_floor.end(),
+                       [](double f) { return f > 0 && std::isfinite(f); });
+  }
 
   /// the tetrahedra with det J <= 0 (or not a number), and the smallest det
   /// J (NaN if one is not a number)
@@ -150,16 +156,17 @@ class Repair {
   bool run(const std::vector<std::size_t>& inverted) {
     for (std::size_t t : inverted) add_vertices_of(t);
     if (m_set.size() > m_options.max_vertices) return false;
-    double smallest = lowest_det_around_set();
-    // sweeps go on until the smallest det is near the floor (the fit lands
+    // each tetrahedron's det J over its floor
+    double smallest = lowest_level_around_set();
+    // sweeps go on until the smallest det is near its floor (the fit lands
     // just short of it), not just above 0, where a flat tetrahedron would
     // flatten the model inside it; or until they stall
-    const double enough = 0.9 * m_floor;
+    const double enough = 0.9;
     for (int ring = 0;; ++ring) {
       for (int sweep = 0; sweep < 20 && !(smallest >= enough); ++sweep) {
         for (std::size_t v : m_set) relax(v);
-        const double now = lowest_det_around_set();
-        const bool stalled = !(now > smallest + 1e-3 * m_floor);
+        const double now = lowest_level_around_set();
+        const bool stalled = !(now > smallest + 1e-3);
         smallest = now;
         if (stalled) break;
       }
@@ -173,7 +180,7 @@ class Repair {
       std::vector<bool> expanded(m_in_set.size(), false);
       for (std::size_t v : m_set)
         for (const auto& [t, k] : incident(v))
-          if (!(det(t) >= m_floor))
+          if (!(det(t) >= m_floor[t]))
             for (std::size_t w : m_mesh.tets[t]) {
               if (expanded[w]) continue;
               expanded[w] = true;
@@ -217,34 +224,37 @@ class Repair {
         m_set.push_back(v);
       }
   }
-  double lowest_det_around_set() const {
+  double lowest_level_around_set() const {
     double lowest = std::numeric_limits<double>::infinity();
     for (std::size_t v : m_set)
       for (const auto& [t, k] : incident(v)) {
-        const double d = det(t);
+        const double d = det(t) / m_floor[t];
         if (std::isnan(d)) return d;  // worse than any number
         lowest = std::min(lowest, d);
       }
     return lowest;
   }
 
-  // Moves v to the least-squares point of its rows below the floor, near
-  // where it is, in the coordinates no box face fixes; keeps the move if it
-  // raises the smallest det J of v's tetrahedra.
+  // Moves v to the least-squares point of its rows below their floors,
+  // near where it is, in the coordinates no box face fixes; keeps the move
+  // if it raises the smallest det J over its floor of v's tetrahedra.
   void relax(std::size_t v) {
     std::vector<Linear_det> dets;
+    std::vector<double> floors;
     double scale = 0;  // |a|^2 ~ 1 / edge length^2: what "near" is measured in
     for (const auto& [t, k] : incident(v)) {
       dets.push_back(det_of_vertex(m_mesh, m_x, t, k, m_rest_volume[t]));
+      floors.push_back(m_floor[t]);
       scale += dets.back().a.squaredNorm();
     }
     const double proximity = 1e-3 * scale / double(dets.size());
     const Eigen::Vector3d start = vec(m_x[v]);
     auto lowest_at = [&](const Eigen::Vector3d& p) {
       double lowest = std::numeric_limits<double>::infinity();
-      for (const Linear_det& d : dets) {
-        if (std::isnan(d.at(p))) return d.at(p);
-        lowest = std::min(lowest, d.at(p));
+      for (std::size_t i = 0; i < dets.size(); ++i) {
+        const double level = dets[i].at(p) / floors[i];
+        if (std::isnan(level)) return level;
+        lowest = std::min(lowest, level);
       }
       return lowest;
     };
@@ -256,7 +266,7 @@ class Repair {
     for (int round = 0; round < 10; ++round) {
       bool changed = false;
       for (std::size_t i = 0; i < dets.size(); ++i) {
-        const bool below = dets[i].at(p) < m_floor;
+        const bool below = dets[i].at(p) < floors[i];
         changed |= below != active[i];
         active[i] = below;
       }
@@ -266,7 +276,7 @@ class Repair {
       for (std::size_t i = 0; i < dets.size(); ++i)
         if (active[i]) {
           H += dets[i].a * dets[i].a.transpose();
-          rhs += dets[i].a * (m_floor - dets[i].c);
+          rhs += dets[i].a * (floors[i] - dets[i].c);
         }
       // a fixed coordinate stays at its start: its row becomes the identity's
       for (int c = 0; c < 3; ++c)
@@ -287,7 +297,7 @@ class Repair {
   Fold_repair_options m_options;
   const internal::Vertex_tetrahedra& m_incident;
   const std::vector<double>& m_rest_volume;
-  double m_floor = 0;
+  std::vector<double> m_floor;  // of every tetrahedron
   std::vector<bool> m_in_set;
   std::vector<std::size_t> m_set;
 };
@@ -315,10 +325,14 @@ Fold_repair_result Fold_repairer::repair(std::vector<Vec3>& positions,
                                          const Fold_repair_options& options) const {
   if (positions.size() != m_mesh->mesh.points.size())
     throw std::invalid_argument("fold repair: one position per mesh vertex expected");
-  if (!(options.det_floor > 0 && std::isfinite(options.det_floor)) ||
-      !(options.smallest_part_scale > 0))
-    throw std::invalid_argument(
-        "fold repair: the floor and the smallest part's scale must be positive");
+  if (!(options.det_floor > 0 && std::isfinite(options.det_floor)))
+    throw std::invalid_argument("fold repair: the floor must be positive");
+  for (const Fold_repair_part& part : options.parts) {
+    if (!(part.scale > 0)) throw std::invalid_argument("fold repair: a part's scale must be positive");
+    for (std::size_t t : part.tets)
+      if (t >= m_mesh->mesh.tets.size())
+        throw std::invalid_argument("fold repair: a part's tetrahedron is not the mesh's");
+  }
   Fold_repair_result result;
   Repair repair(*m_mesh, positions, options);
   const std::vector<std::size_t> bad = repair.inverted(result.min_det_J);

@@ -747,9 +747,9 @@ struct Model_resizer::Impl {
     if (!options.repair_folds || r.mesh.inverted_tets == 0 || mirrored) return;
     const auto t0 = std::chrono::steady_clock::now();
     if (!fold_repairer) fold_repairer.emplace(mesh);
-    Fold_repair_options o;
-    for (const Region_target& target : region_targets)
-      o.smallest_part_scale = std::min(o.smallest_part_scale, target.scale);
+    Fold_repair_options o;  // a region scaled on request is kept in shape at its scale
+    for (std::size_t k = 0; k < region_targets.size(); ++k)
+      o.parts.push_back({region_constraints[k].tets, region_targets[k].scale});
     const Fold_repair_result repair = fold_repairer->repair(r.mesh.positions, o);
     if (repair.repaired) {
       log("fold repair: " + std::to_string(repair.inverted_before) +

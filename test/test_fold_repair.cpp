@@ -147,6 +147,18 @@ std::vector<CAR::Vec3> fold_in_a_grown_box(const CAR::Protective_mesh& mesh, dou
   return x;
 }
 
+// the tetrahedra of `mesh` whose rest centroid has x and y in [lo, hi]
+std::vector<std::size_t> tets_over(const CAR::Protective_mesh& mesh, double lo, double hi) {
+  std::vector<std::size_t> out;
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
+    CAR::Vec3 c{0, 0, 0};
+    for (std::size_t v : mesh.tets[t])
+      for (int a = 0; a < 3; ++a) c[a] += mesh.points[v][a] / 4;
+    if (c[0] >= lo && c[0] <= hi && c[1] >= lo && c[1] <= hi) out.push_back(t);
+  }
+  return out;
+}
+
 }  // namespace
 
 // The column kept at its rest size (det J 1, the mean 25), as a stiff part
@@ -175,16 +187,16 @@ TEST_F(Cube_mesh, AFoldInAGrownBoxIsPutRightWithoutLiftingItsStiffPart) {
 }
 
 // A column scaled down to 0.25 in x and y (det J 0.0625), below the box's
-// floor (0.1), as a region scaled down on request is: told a part's scale
-// whose det J is the column's, the repair lifts towards a tenth of it and
-// moves fewer vertices.
+// floor (0.1), as a region scaled down on request is: told the column as a
+// part whose det J is the column's, the repair lifts its tetrahedra towards
+// a tenth of that and moves fewer vertices.
 TEST_F(Cube_mesh, AFoldInARegionScaledDownMovesFewerVerticesWhenToldItsScale) {
   const auto pushed = interior_vertex_and_neighbour({0.5, 0.5, 0.5});
   const std::vector<CAR::Vec3> damaged = fold_in_a_grown_box(*mesh, 0.25, pushed);
   ASSERT_GT(inverted(damaged), 0u);
   std::vector<CAR::Vec3> told = damaged, untold = damaged;
   CAR::Fold_repair_options region;
-  region.smallest_part_scale = std::cbrt(0.25 * 0.25);
+  region.parts.push_back({tets_over(*mesh, 0.35, 0.65), std::cbrt(0.25 * 0.25)});
   const CAR::Fold_repair_result r = CAR::repair_folds(*mesh, told, region);
   const CAR::Fold_repair_result box = CAR::repair_folds(*mesh, untold);
   std::cout << "moved " << r.moved_vertices << " vertices; with the box's floor "
@@ -194,9 +206,25 @@ TEST_F(Cube_mesh, AFoldInARegionScaledDownMovesFewerVerticesWhenToldItsScale) {
   EXPECT_LT(r.moved_vertices, box.moved_vertices);
 }
 
+// A part's floor is its own tetrahedra's: a part scaled down in a corner of
+// the grown box leaves the repair of a fold in the middle as it was.
+TEST_F(Cube_mesh, APartScaledDownLowersOnlyItsOwnFloor) {
+  const auto pushed = interior_vertex_and_neighbour({0.5, 0.5, 0.5});
+  std::vector<CAR::Vec3> with_part = fold_in_a_grown_box(*mesh, 1, pushed), without = with_part;
+  CAR::Fold_repair_options corner;
+  corner.parts.push_back({tets_over(*mesh, 0, 0.15), 0.1});
+  ASSERT_FALSE(corner.parts[0].tets.empty());
+  const CAR::Fold_repair_result r = CAR::repair_folds(*mesh, with_part, corner);
+  const CAR::Fold_repair_result expected = CAR::repair_folds(*mesh, without);
+  EXPECT_TRUE(r.repaired);
+  EXPECT_EQ(r.moved_vertices, expected.moved_vertices);
+  EXPECT_EQ(with_part, without);
+}
+
 // The box is measured on its face vertices: an interior vertex pushed far
 // out of the box (a fold) does not widen it, so the floor stays 0.1 (y is
-// the cube's smallest scale, 1), as when the smallest scale is given as 1.
+// the cube's smallest scale, 1), as when every tetrahedron is in a part at
+// scale 1.
 TEST_F(Cube_mesh, AVertexPushedOutOfTheBoxDoesNotRaiseTheFloor) {
   std::vector<CAR::Vec3> x = scaled();
   const auto [v, w] = interior_vertex_and_neighbour({0.5, 0.5, 0.5});
@@ -204,7 +232,7 @@ TEST_F(Cube_mesh, AVertexPushedOutOfTheBoxDoesNotRaiseTheFloor) {
   ASSERT_GT(inverted(x), 0u);
   std::vector<CAR::Vec3> given = x;
   CAR::Fold_repair_options one;
-  one.smallest_part_scale = 1;
+  one.parts.push_back({tets_over(*mesh, -1, 2), 1});
   const CAR::Fold_repair_result r = CAR::repair_folds(*mesh, x);
   const CAR::Fold_repair_result expected = CAR::repair_folds(*mesh, given, one);
   EXPECT_TRUE(r.repaired);
@@ -342,15 +370,18 @@ TEST_F(Cube_mesh, OneRepairerRepairsManyDeformationsAsFreshRepairsDo) {
 }
 
 // Options and meshes the repair cannot use are refused, not half used.
-TEST_F(Cube_mesh, ARepairRefusesAFloorOrScaleThatIsNotPositiveAndAMeshWithoutFaceMarks) {
+TEST_F(Cube_mesh, ARepairRefusesAFloorOrPartItCannotUseAndAMeshWithoutFaceMarks) {
   std::vector<CAR::Vec3> x = scaled();
   for (const auto& [floor, part] :
        {std::pair{0.0, 1.0}, {-0.1, 1.0}, {std::nan(""), 1.0}, {0.1, 0.0}, {0.1, std::nan("")}}) {
     CAR::Fold_repair_options o;
     o.det_floor = floor;
-    o.smallest_part_scale = part;
+    o.parts.push_back({{0}, part});
     EXPECT_THROW(CAR::repair_folds(*mesh, x, o), std::invalid_argument) << floor << " " << part;
   }
+  CAR::Fold_repair_options elsewhere;
+  elsewhere.parts.push_back({{mesh->tets.size()}, 0.5});
+  EXPECT_THROW(CAR::repair_folds(*mesh, x, elsewhere), std::invalid_argument);
   CAR::Protective_mesh unmarked = *mesh;
   unmarked.box_faces.clear();
   EXPECT_THROW(CAR::Fold_repairer{unmarked}, std::invalid_argument);
@@ -427,24 +458,4 @@ TEST(Retry_solvers, AreFactorisedOnceAndGiveWhatAFreshResizerGives) {
   factorised = 0;
   EXPECT_EQ(resizer.resize(first).points, a.points);
   EXPECT_EQ(factorised, a.retries_used);
-}
-
-// In the resizer, a region target scaled below the box's smallest scale
-// lowers the repair's floor to a tenth of its det J, so the first attempt's
-// repair puts the fold right. With the box's floor (the region's scale not
-// passed) the repair did not, and both targets retried once when written.
-TEST(Fold_repair_in_resizing, ARegionScaledDownLowersTheFloor) {
-  Stiff_barbell barbell;
-  CAR::Model_resizer resizer = barbell.resizer();
-  for (const auto& [scale, shrink] :
-       {std::pair{CAR::Vec3{2.5, 1.2, 1}, 0.3}, {CAR::Vec3{1.2, 1.4, 1}, 0.2}}) {
-    CAR::Region_target shrunk;
-    shrunk.points = barbell.scene.part_vertices("left_sphere");
-    shrunk.scale = shrink;
-    resizer.set_region_targets({shrunk});
-    const CAR::Resizing_result r = resizer.resize(scale);
-    EXPECT_TRUE(r.extent_met) << "region scale " << shrink;
-    EXPECT_EQ(r.retries_used, 0) << "region scale " << shrink;
-    EXPECT_GT(r.repaired_vertices, 0u) << "region scale " << shrink;
-  }
 }

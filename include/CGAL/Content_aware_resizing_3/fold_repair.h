@@ -12,7 +12,6 @@
 #include <CGAL/Content_aware_resizing_3/protective_mesh.h>
 
 #include <cstddef>
-#include <limits>
 #include <memory>
 #include <vector>
 
@@ -20,22 +19,27 @@ namespace CGAL {
 namespace Content_aware_resizing_3 {
 
 /// \ingroup PkgContentAwareResizing3Ref
+/// A part kept in shape at a scale of its own, such as a region target
+/// scaled on request: its det J is its scale cubed.
+struct Fold_repair_part {
+  std::vector<std::size_t> tets;  ///< its tetrahedra, indices into `Protective_mesh::tets`
+  double scale = 1;               ///< its uniform scale (> 0)
+};
+
+/// \ingroup PkgContentAwareResizing3Ref
 /// Options of `repair_folds()`.
 struct Fold_repair_options {
   /// the det J the repair lifts every tetrahedron around a moved vertex
-  /// towards, as a fraction of s^3 (> 0): the det J of a part scaled
-  /// uniformly by s, as a part kept in shape is. s is the smallest of the
-  /// box's scales, or `smallest_part_scale` if that is smaller. The box's
-  /// extent along an axis is measured on the vertices of its two faces
-  /// normal to it (on all vertices if the mesh marks no vertex on one of
-  /// them). The floor is the same for every tetrahedron. A repaired
+  /// towards, its floor, as a fraction (> 0) of s^3: the det J of a part
+  /// scaled uniformly by s, as a part kept in shape is. s is the smallest
+  /// of the box's scales, or for a tetrahedron of `parts` the smallest of
+  /// its parts' scales if that is smaller. The box's extent along an axis
+  /// is measured on the vertices of its two faces normal to it (on all
+  /// vertices if the mesh marks no vertex on one of them). A repaired
   /// tetrahedron ends with det J > 0, not necessarily this much
   double det_floor = 0.1;
-  /// the scale of the smallest part kept in shape where it is below the
-  /// box's, such as a region scaled down on request, whose det J is its
-  /// scale cubed (> 0; infinity: no part below the box's). It lowers the
-  /// floor everywhere, so folds far from that part end flatter too
-  double smallest_part_scale = std::numeric_limits<double>::infinity();
+  /// parts kept in shape at their own scale (none: every part at the box's)
+  std::vector<Fold_repair_part> parts;
   /// times the moved set may grow when the inverted tetrahedra's own
   /// vertices are not enough, each time by the neighbours of the vertices
   /// of its tetrahedra still below the floor (up to two rings)
@@ -64,22 +68,23 @@ struct Fold_repair_result {
 /// untouched.
 ///
 /// Each vertex in turn goes to the least-squares point that lifts its
-/// tetrahedra's det J, which is linear in the vertex, to the floor (a
+/// tetrahedra's det J, which is linear in the vertex, to their floors (a
 /// convex piecewise-quadratic problem in three unknowns, solved by its
 /// active set), held near where it was; the move is kept only if it raises
-/// the smallest det J among its tetrahedra. A vertex on a box face keeps
-/// its coordinate normal to that face, so the box is met as before. When
-/// sweeps over the set no longer help, the set grows by the neighbours of
-/// the vertices of its tetrahedra still below the floor, up to
-/// `options.max_rings` times.
+/// the smallest det J over its floor among its tetrahedra. A vertex on a
+/// box face keeps its coordinate normal to that face, so the box is met as
+/// before. When sweeps over the set no longer help, the set grows by the
+/// neighbours of the vertices of its tetrahedra still below their floors,
+/// up to `options.max_rings` times.
 ///
 /// If the repair cannot make every tetrahedron positive within the limits
 /// of `options`, or a position is not finite, or the box has no extent
 /// along an axis (in `mesh` or in `positions`), `positions` is left as it
 /// was and `repaired` is false.
 /// @pre `positions.size() == mesh.points.size()`, `mesh.box_faces.size() ==
-/// mesh.points.size()`, and `options.det_floor` and
-/// `options.smallest_part_scale` positive (else `std::invalid_argument`)
+/// mesh.points.size()`, `options.det_floor` and every part's scale
+/// positive, and every part's tetrahedra in `mesh` (else
+/// `std::invalid_argument`)
 Fold_repair_result repair_folds(const Protective_mesh& mesh, std::vector<Vec3>& positions,
                                 const Fold_repair_options& options = {});
 
