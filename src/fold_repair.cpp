@@ -4,8 +4,8 @@
 // With one vertex p of a tetrahedron free, its signed volume is linear in p:
 // (1/6) n . (p - b), b a vertex of the opposite face and n that face's
 // normal scaled by twice its area. Dividing by the rest volume makes det J
-// = a . p + c, and lifting a vertex's tetrahedra to a floor a least-squares
-// problem in p with one row per tetrahedron below the floor.
+// = a . p + c, and lifting a vertex's tetrahedra to their floors a
+// least-squares problem in p with one row per tetrahedron below its floor.
 #include <CGAL/Content_aware_resizing_3/fold_repair.h>
 #include <CGAL/Content_aware_resizing_3/internal/deformation_energy.h>
 #include <CGAL/Content_aware_resizing_3/internal/eigen_conversions.h>
@@ -172,7 +172,7 @@ class Repair {
       }
       if (smallest >= enough || ring == m_options.max_rings) break;
       // more room: the neighbours of the vertices of the tetrahedra still
-      // below the floor (up to two rings beyond the set)
+      // below their floors (up to two rings beyond the set)
       std::vector<std::size_t> grown = m_set;
       std::vector<bool> in_grown = m_in_set;
       // a vertex's neighbours are added once: at its second visit all of
@@ -328,7 +328,8 @@ Fold_repair_result Fold_repairer::repair(std::vector<Vec3>& positions,
   if (!(options.det_floor > 0 && std::isfinite(options.det_floor)))
     throw std::invalid_argument("fold repair: the floor must be positive");
   for (const Fold_repair_part& part : options.parts) {
-    if (!(part.scale > 0)) throw std::invalid_argument("fold repair: a part's scale must be positive");
+    if (!(part.scale > 0))
+      throw std::invalid_argument("fold repair: a part's scale must be positive");
     for (std::size_t t : part.tets)
       if (t >= m_mesh->mesh.tets.size())
         throw std::invalid_argument("fold repair: a part's tetrahedron is not the mesh's");

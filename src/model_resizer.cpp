@@ -748,6 +748,8 @@ struct Model_resizer::Impl {
     const auto t0 = std::chrono::steady_clock::now();
     if (!fold_repairer) fold_repairer.emplace(mesh);
     Fold_repair_options o;  // a region scaled on request is kept in shape at its scale
+    if (region_constraints.size() != region_targets.size())
+      throw std::logic_error("Model_resizer: region constraints of other targets");
     for (std::size_t k = 0; k < region_targets.size(); ++k)
       o.parts.push_back({region_constraints[k].tets, region_targets[k].scale});
     const Fold_repair_result repair = fold_repairer->repair(r.mesh.positions, o);

@@ -206,8 +206,9 @@ TEST_F(Cube_mesh, AFoldInARegionScaledDownMovesFewerVerticesWhenToldItsScale) {
   EXPECT_LT(r.moved_vertices, box.moved_vertices);
 }
 
-// A part's floor is its own tetrahedra's: a part scaled down in a corner of
-// the grown box leaves the repair of a fold in the middle as it was.
+// A part's floor is its own tetrahedra's: a part told a scale of 0.1 in a
+// corner of the grown box leaves the repair of a fold in the middle as it
+// was.
 TEST_F(Cube_mesh, APartScaledDownLowersOnlyItsOwnFloor) {
   const auto pushed = interior_vertex_and_neighbour({0.5, 0.5, 0.5});
   std::vector<CAR::Vec3> with_part = fold_in_a_grown_box(*mesh, 1, pushed), without = with_part;

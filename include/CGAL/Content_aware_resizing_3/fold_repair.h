@@ -42,7 +42,7 @@ struct Fold_repair_options {
   std::vector<Fold_repair_part> parts;
   /// times the moved set may grow when the inverted tetrahedra's own
   /// vertices are not enough, each time by the neighbours of the vertices
-  /// of its tetrahedra still below the floor (up to two rings)
+  /// of its tetrahedra still below their floors (up to two rings)
   int max_rings = 3;
   /// the repair gives up (and changes nothing) rather than move more
   /// vertices than this: a fold that large is the energy's, not a few
@@ -79,8 +79,9 @@ struct Fold_repair_result {
 ///
 /// If the repair cannot make every tetrahedron positive within the limits
 /// of `options`, or a position is not finite, or the box has no extent
-/// along an axis (in `mesh` or in `positions`), `positions` is left as it
-/// was and `repaired` is false.
+/// along an axis (in `mesh` or in `positions`), or a floor is not a
+/// positive number (a part's scale so small that its cube underflows),
+/// `positions` is left as it was and `repaired` is false.
 /// @pre `positions.size() == mesh.points.size()`, `mesh.box_faces.size() ==
 /// mesh.points.size()`, `options.det_floor` and every part's scale
 /// positive, and every part's tetrahedra in `mesh` (else
