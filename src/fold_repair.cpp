@@ -294,7 +294,7 @@ class Repair {
 
   const Protective_mesh& m_mesh;
   std::vector<Vec3>& m_x;
-  Fold_repair_options m_options;
+  const Fold_repair_options& m_options;  // outlives the repair
   const internal::Vertex_tetrahedra& m_incident;
   const std::vector<double>& m_rest_volume;
   std::vector<double> m_floor;  // of every tetrahedron
