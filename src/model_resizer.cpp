@@ -555,8 +555,8 @@ struct Model_resizer::Impl {
     // what the rebuild may change (the solver is only replaced on success)
     auto state = [this] {
       return std::tie(options, importance, region_targets, mesh_importance, extent_points,
-                      faces_off_regions, region_constraints, symmetry_constraints, symmetry_uses,
-                      timings);
+                      faces_off_regions, fold_check, region_constraints, symmetry_constraints,
+                      symmetry_uses, timings);
     };
     auto saved = std::apply([](const auto&... member) { return std::make_tuple(member...); },
                             state());
@@ -629,18 +629,20 @@ struct Model_resizer::Impl {
     return region_targets.empty() ? triangles : faces_off_regions;
   }
   std::vector<std::array<std::size_t, 3>> faces_off_regions;  // with region targets only
+  // the guarded faces' normals at rest, which give those of every target's
+  // naive scaling (made per target, they took 1.2 ms of armadillo Loop 1's
+  // 21 ms re-solve; bench/RESULTS.md, "A re-solve's checks"). Made by
+  // prepare_regions(), it points to `triangles` or `faces_off_regions`.
+  std::optional<Flipped_face_counter> fold_check;
 
   // what a target's solves share, whichever attempt makes them
   struct Target {
     Vec3 scale;
     std::vector<Region_motion> motions;
-    Flipped_face_counter fold_check;  // against the naive scaling
     Axis_box rest_extent;
   };
   Target target(const Vec3& scale) const {
-    return {scale, region_motions(scale),
-            Flipped_face_counter(naive_scaling(points, scale), guarded_faces()),
-            extent_box(points)};
+    return {scale, region_motions(scale), extent_box(points)};
   }
   // How a solver's solves move the model's extent points with the box: its
   // Box_scale_response, carried to `extent_points` and laid out by axis,
@@ -1085,6 +1087,7 @@ void Model_resizer::Impl::prepare_regions() {
     for (const auto& t : triangles)
       if (!targeted[t[0]] && !targeted[t[1]] && !targeted[t[2]]) faces_off_regions.push_back(t);
   }
+  fold_check.emplace(points, guarded_faces());
   for (const Region_target& target : region_targets) {
     Region_constraint k;
     std::vector<bool> in_region(points.size(), false);
@@ -1335,7 +1338,7 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
     r.points = embedding.interpolate(mesh, r.mesh.positions);
     keep_flat_axes(r.points);
     r.interpolate_seconds = seconds_since(t0);
-    r.flipped_faces = target.fold_check.count(r.points);
+    r.flipped_faces = fold_check->count(r.points, target.scale);
     const Axis_box got = extent_box(r.points);
     std::array<bool, 3> missed{};
     double error = 0;  // relative, of the worst axis

@@ -81,7 +81,7 @@ std::size_t flipped_faces(const std::vector<Vec3>& reference, const std::vector<
 // Sequential: a re-solve's checks read the points the interpolation has
 // just written on both cores, and took longer in parallel (bunny00 Loop 1:
 // 57 -> 64 ms a re-solve, bench/RESULTS.md); the normals are made once per
-// target
+// model
 Flipped_face_counter::Flipped_face_counter(
     const std::vector<Vec3>& reference, const std::vector<std::array<std::size_t, 3>>& triangles)
     : m_triangles(&triangles), m_reference_normals(triangles.size()) {
@@ -92,11 +92,18 @@ Flipped_face_counter::Flipped_face_counter(
 }
 
 std::size_t Flipped_face_counter::count(const std::vector<Vec3>& after) const {
+  return count(after, {1, 1, 1});  // a cofactor of ones changes no bit
+}
+
+std::size_t Flipped_face_counter::count(const std::vector<Vec3>& after, const Vec3& scale) const {
+  const Eigen::Vector3d cofactor(scale[1] * scale[2], scale[0] * scale[2], scale[0] * scale[1]);
   // the reference's normals read in order, the points of `after` gathered:
   // half the scattered reads of comparing two deformations' normals
   std::size_t flipped = 0;
-  for (std::size_t t = 0; t < m_reference_normals.size(); ++t)
-    if (vec(m_reference_normals[t]).dot(face_normal(after, (*m_triangles)[t])) < 0) ++flipped;
+  for (std::size_t t = 0; t < m_reference_normals.size(); ++t) {
+    const Eigen::Vector3d scaled = vec(m_reference_normals[t]).cwiseProduct(cofactor);
+    if (scaled.dot(face_normal(after, (*m_triangles)[t])) < 0) ++flipped;
+  }
   return flipped;
 }
 

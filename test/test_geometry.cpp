@@ -282,6 +282,39 @@ TEST(Quality, AFlippedFaceCounterCountsTheTurnedFacesOfEveryDeformation) {
   EXPECT_EQ(CAR::Flipped_face_counter(reference, none).count(reference), 0u);
 }
 
+// A counter of the rest counts against the naive scaling of any target as
+// one made of that scaling does: the scaled normals are the rest normals
+// times the scale's cofactor. A mirror (a scale of -1) and strong
+// stretches tell a wrong cofactor apart.
+TEST(Quality, ACounterOfTheRestCountsAgainstEveryNaiveScaling) {
+  const CAR::Polygon_soup sphere = CAR::make_icosphere({0, 0, 0}, 1, 2);
+  const auto triangles = CAR::triangulate_polygons(sphere).triangles;
+  const CAR::Flipped_face_counter rest(sphere.points, triangles);
+  std::size_t some_turned = 0, some_not = 0;
+  for (const CAR::Vec3& scale :
+       {CAR::Vec3{1.5, 1, 1.8}, CAR::Vec3{4, 1, 0.25}, CAR::Vec3{0.3, 3, 1}, CAR::Vec3{-1, 1, 1}}) {
+    const auto naive = CAR::naive_scaling(sphere.points, scale);
+    const CAR::Flipped_face_counter scaled(naive, triangles);
+    for (double angle : {0.0, 0.7, 1.2, 2.0, M_PI}) {
+      // the naive scaling turned about y, and about z
+      std::vector<CAR::Vec3> about_y = naive, about_z = naive;
+      const double c = std::cos(angle), s = std::sin(angle);
+      for (auto& p : about_y) p = {c * p[0] + s * p[2], p[1], -s * p[0] + c * p[2]};
+      for (auto& p : about_z) p = {c * p[0] - s * p[1], s * p[0] + c * p[1], p[2]};
+      for (const auto& turned : {about_y, about_z}) {
+        const std::size_t expected = scaled.count(turned);
+        EXPECT_EQ(rest.count(turned, scale), expected)
+            << "scale " << scale[0] << " " << scale[1] << " " << scale[2] << ", angle " << angle;
+        (expected > 0 ? some_turned : some_not) += 1;
+      }
+    }
+    EXPECT_EQ(rest.count(naive, scale), 0u);
+  }
+  EXPECT_GT(some_turned, 10u);
+  EXPECT_GT(some_not, 10u);
+  EXPECT_EQ(rest.count(sphere.points, {1, 1, 1}), 0u);
+}
+
 TEST(Quality, PartShapeErrorIsZeroForSimilaritiesOnly) {
   const CAR::Polygon_soup sphere = CAR::make_icosphere({0, 0, 0}, 1, 2);
   std::vector<std::size_t> all(sphere.points.size());

@@ -223,6 +223,26 @@ TEST_F(Barbell, ThePaperEnergyIsExactlyTheNaiveScaling) {
   EXPECT_LE(worst, 1e-8 * mesh.box.diagonal());
 }
 
+// Every solve measures its folds on the rest volumes it keeps: as
+// deformation_determinants() gives them, the smallest as std::min_element
+// picks it, and the inverted ones counted, on a solve that folds (an
+// extreme contrast and squeeze), one that does not, and a rescale.
+TEST_F(Barbell, ASolveMeasuresItsFoldsAsTheDeterminantsGiveThem) {
+  const CAR::Protective_mesh& mesh = resizer->protective_mesh();
+  const CAR::Resizing_solver solver(mesh, resizer->mesh_importance(), 1e6, {}, {});
+  const CAR::Solve_result folded = solver.solve({0.3, 3, 1}, {});
+  const CAR::Solve_result plain = solver.solve({1.5, 1, 1}, {});
+  const CAR::Solve_result rescaled = solver.rescaled(plain, {1.2, 1.3, 1});
+  EXPECT_GT(folded.inverted_tets, 0u);
+  for (const CAR::Solve_result* r : {&folded, &plain, &rescaled}) {
+    const std::vector<double> dets = CAR::deformation_determinants(mesh, r->positions);
+    EXPECT_EQ(r->min_det_J, *std::min_element(dets.begin(), dets.end()));
+    EXPECT_EQ(r->inverted_tets, std::size_t(std::count_if(dets.begin(), dets.end(),
+                                                          [](double d) { return !(d > 0); })));
+  }
+  EXPECT_EQ(plain.inverted_tets, 0u);
+}
+
 TEST_F(Barbell, RotationAwareLocalGlobalIterationsProtectAsWell) {
   CAR::Solver_options options;
   options.rotations = true;

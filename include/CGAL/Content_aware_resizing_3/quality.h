@@ -53,8 +53,9 @@ std::size_t flipped_faces(const std::vector<Vec3>& reference, const std::vector<
 
 /// \ingroup PkgContentAwareResizing3Ref
 /// `flipped_faces()` of many deformations against one reference, whose face
-/// normals it computes once (a resizer checks every solve of a target
-/// against the naive scaling). It keeps a pointer to `triangles`, which must
+/// normals it computes once, or against that reference scaled along the
+/// axes (a resizer checks every solve of every target against the naive
+/// scaling of the model). It keeps a pointer to `triangles`, which must
 /// outlive it unchanged; `reference` is not kept.
 class Flipped_face_counter {
  public:
@@ -66,6 +67,10 @@ class Flipped_face_counter {
                        const std::vector<std::array<std::size_t, 3>>&& triangles) = delete;
   /// `flipped_faces(reference, after, triangles)`
   std::size_t count(const std::vector<Vec3>& after) const;
+  /// `flipped_faces(naive_scaling(reference, scale), after, triangles)`,
+  /// but for rounding: a face scaled by diag(s) has its normal times the
+  /// cofactor diag(s1 s2, s0 s2, s0 s1), so no normal is computed again
+  std::size_t count(const std::vector<Vec3>& after, const Vec3& scale) const;
 
  private:
   const std::vector<std::array<std::size_t, 3>>* m_triangles;
