@@ -768,12 +768,22 @@ struct Model_resizer::Impl {
   static bool folded(const Resizing_result& r) {
     return r.mesh.inverted_tets > 0 || r.flipped_faces > 0;
   }
+  // Faces are counted (`fold_check`: 0.85 ms on armadillo Loop 1's 208k) only
+  // on a solve that may be a result: one that meets the extent, the one an
+  // attempt returns, and the one kept to fall back on when it is taken. A
+  // solve that misses the extent and is followed by another is not counted,
+  // nor stopped by flipped faces alone (inverted tetrahedra, which every
+  // solve measures, stop it). Until counted, `r.flipped_faces` is 0.
+  void count_flipped_faces(Resizing_result& r, const Vec3& scale) const {
+    if (r.mesh.inverted_tets == 0) r.flipped_faces = fold_check->count(r.points, scale);
+  }
   // a folded result's folds: its faces are not checked while tetrahedra are inverted
   static std::string folds(const Resizing_result& r) {
     return r.mesh.inverted_tets > 0 ? std::to_string(r.mesh.inverted_tets) + " inverted tetrahedra"
                                     : std::to_string(r.flipped_faces) + " flipped faces";
   }
-  /// `last_valid`: the last fold-free solve, if a later one folded
+  /// `last_valid`: the last solve free of inverted tetrahedra, if a later
+  /// one folded, its faces not counted (`count_flipped_faces()`)
   Resizing_result solve_to_extent(const Attempt_solver& attempt, const Target& target,
                                   std::optional<Resizing_result>& last_valid) const;
   /// the solver of `attempt` (0: the first), with its kept factorisation
@@ -1338,7 +1348,7 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
     r.points = embedding.interpolate(mesh, r.mesh.positions);
     keep_flat_axes(r.points);
     r.interpolate_seconds = seconds_since(t0);
-    r.flipped_faces = fold_check->count(r.points, target.scale);
+    r.flipped_faces = 0;  // counted if met, or when returned
     const Axis_box got = extent_box(r.points);
     std::array<bool, 3> missed{};
     double error = 0;  // relative, of the worst axis
@@ -1350,7 +1360,10 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
       if (std::isnan(off) || (!std::isnan(error) && off > error)) error = off;  // NaN sticks
     }
     r.extent_met = !missed[0] && !missed[1] && !missed[2];
-    if (r.extent_met) return true;
+    if (r.extent_met) {
+      count_flipped_faces(r, scale);
+      return true;
+    }
     // a rescale follows an iterated solve; otherwise the same kind again
     const bool next_first_step = kind == Kind::first_step || (kind == Kind::full && !is_iterated);
     if (!(error <= 0.5 * last_error) || 10 * r.repaired_vertices > mesh.points.size() ||
@@ -1390,7 +1403,7 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
   for (int it = 0; it < options.extent_iterations; ++it) {
     const bool converged =
         solve_at(box_scale, it > 0 && is_iterated ? Kind::rescale : Kind::full, next);
-    if (folded(r) && it > 0) break;  // `last_valid` is the last fold-free one
+    if (folded(r) && it > 0) break;           // `last_valid` is the last one not inverted
     if (!converged && worse && last_valid) {  // the solve before missed by less
       const int solves = r.solves;
       r = std::move(*last_valid);
@@ -1404,6 +1417,7 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
     box_scale = next;
     last_valid = std::move(r);  // its vectors are replaced by the next solve
   }
+  if (!r.extent_met) count_flipped_faces(r, scale);
   if (folded(r) && first_step_met) {
     // iterations that fold beyond repair are not taken: the attempt ends
     // at its first iterate (bunny00 Loop 1 at contrast 100 and 2 steps: 214
@@ -1453,7 +1467,9 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
       fallback->contrast = contrast;
     }
   }
-  if (Impl::folded(result) && fallback) {
+  // a solve kept by its attempt is counted only now (`count_flipped_faces()`)
+  if (Impl::folded(result) && fallback) m.count_flipped_faces(*fallback, scale);
+  if (Impl::folded(result) && fallback && !Impl::folded(*fallback)) {
     // fold-free, its extent as close as it got (bench/RESULTS.md: a region
     // grown on request pushes the rest of the model out)
     m.log("the extent correction folds: the last fold-free solve is the result");

@@ -1059,6 +1059,34 @@ TEST(Resizing, RealMultiComponentModelFromCgalData) {
   for (int a = 0; a < 3; ++a) EXPECT_LE(m.extent_error[a], 0.01) << "axis " << a;
 }
 
+// The faces of a solve that misses the extent are counted only if it ends
+// its attempt (model_resizer.cpp, count_flipped_faces()): here the one
+// solve allowed misses it, and its flipped faces still make it a failure.
+TEST(Resizing, ASolveThatMissesTheExtentAndEndsItsAttemptIsCheckedForFlippedFaces) {
+  const CAR::Scene scene = CAR::make_barbell();
+  std::vector<double> importance(scene.soup.points.size(), 0.0);
+  for (std::size_t v : scene.important_vertices()) importance[v] = 1;
+  const auto triangles = CAR::triangulate_polygons(scene.soup).triangles;
+  CAR::Resizing_options options;
+  options.protective_mesh.target_tets = 2000;
+  options.contrast = 1e6;
+  options.retries = 0;
+  options.extent_iterations = 1;
+  const CAR::Vec3 scale{0.3, 3, 1};
+  const CAR::Model_resizer resizer(scene.soup.points, triangles, importance, options);
+  try {
+    const auto r = resizer.resize(scale);
+    ADD_FAILURE() << "a result: extent met " << r.extent_met << ", " << r.mesh.inverted_tets
+                  << " inverted tetrahedra, " << r.flipped_faces << " flipped faces, "
+                  << CAR::flipped_faces(CAR::naive_scaling(scene.soup.points, scale), r.points,
+                                        triangles)
+                  << " counted on its points";
+  } catch (const CAR::Resizing_failure& e) {
+    EXPECT_NE(std::string(e.what()).find(" flipped faces after 0 retries"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Resizing, AFoldThatSurvivesEveryRetryIsAFailureNotAResult) {
   // a coarse mesh, an extreme contrast and a large squeeze, no retries: the
   // guard throws rather than return a fold, and says which (here faces turn
