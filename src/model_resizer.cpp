@@ -768,12 +768,14 @@ struct Model_resizer::Impl {
   static bool folded(const Resizing_result& r) {
     return r.mesh.inverted_tets > 0 || r.flipped_faces > 0;
   }
-  // Faces are counted (`fold_check`: 0.85 ms on armadillo Loop 1's 208k) only
-  // on a solve that may be a result: one that meets the extent, the one an
-  // attempt returns, and the one kept to fall back on when it is taken. A
-  // solve that misses the extent and is followed by another is not counted,
-  // nor stopped by flipped faces alone (inverted tetrahedra, which every
-  // solve measures, stop it). Until counted, `r.flipped_faces` is 0.
+  // Faces are counted (`fold_check`: 0.85 ms on armadillo Loop 1's 208k
+  // faces) on a solve that meets the extent, on the one an attempt returns,
+  // on every later solve of its correction, and on the one kept to fall
+  // back on once something depends on it. Not on the correction's first
+  // solve when it misses and another follows, nor on an iterated attempt's
+  // first global steps that miss: flipped faces alone do not end the
+  // correction there (inverted tetrahedra, which every solve measures, do).
+  // Until counted, `r.flipped_faces` is 0.
   void count_flipped_faces(Resizing_result& r, const Vec3& scale) const {
     if (r.mesh.inverted_tets == 0) r.flipped_faces = fold_check->count(r.points, scale);
   }
@@ -782,8 +784,9 @@ struct Model_resizer::Impl {
     return r.mesh.inverted_tets > 0 ? std::to_string(r.mesh.inverted_tets) + " inverted tetrahedra"
                                     : std::to_string(r.flipped_faces) + " flipped faces";
   }
-  /// `last_valid`: the last solve free of inverted tetrahedra, if a later
-  /// one folded, its faces not counted (`count_flipped_faces()`)
+  /// `last_valid`: the last solve before the result that missed the extent
+  /// fold-free, if any; its faces are not counted if it is the first of
+  /// the loop that keeps it (`count_flipped_faces()`)
   Resizing_result solve_to_extent(const Attempt_solver& attempt, const Target& target,
                                   std::optional<Resizing_result>& last_valid) const;
   /// the solver of `attempt` (0: the first), with its kept factorisation
@@ -1403,7 +1406,10 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
   for (int it = 0; it < options.extent_iterations; ++it) {
     const bool converged =
         solve_at(box_scale, it > 0 && is_iterated ? Kind::rescale : Kind::full, next);
-    if (folded(r) && it > 0) break;           // `last_valid` is the last one not inverted
+    // only the first solve here is left uncounted when it misses: a later
+    // one with flipped faces ends the correction, the one before kept
+    if (!converged && it > 0) count_flipped_faces(r, scale);
+    if (folded(r) && it > 0) break;           // `last_valid` is the last fold-free one
     if (!converged && worse && last_valid) {  // the solve before missed by less
       const int solves = r.solves;
       r = std::move(*last_valid);
@@ -1435,7 +1441,19 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
   validate_scale(scale);
   const Impl& m = *m_impl;
   m.log("solve");
+  // a fold-free solve to fall back on, and whether its faces are counted:
+  // an attempt's kept solve may not be (`count_flipped_faces()`), and is
+  // counted once something depends on it
   std::optional<Resizing_result> fallback;
+  bool fallback_counted = false;
+  auto has_fallback = [&] {
+    if (fallback && !fallback_counted) {
+      m.count_flipped_faces(*fallback, scale);
+      fallback_counted = true;
+      if (Impl::folded(*fallback)) fallback.reset();
+    }
+    return fallback.has_value();
+  };
   // made once for every attempt's solves (bench/RESULTS.md, "What a
   // target's solves share")
   const Impl::Target target = m.target(scale);
@@ -1453,7 +1471,10 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
     const double seconds = result.mesh.solve_seconds;
     const std::size_t linear_iterations = result.mesh.linear_iterations;
     // fold-free, its extent missed: kept should the retries fold
-    if (!Impl::folded(result)) fallback = result;
+    if (!Impl::folded(result)) {
+      fallback = result;
+      fallback_counted = true;
+    }
     std::optional<Resizing_result> attempt_fallback;
     result = m.solve_to_extent(m.retry_solver(attempt), target, attempt_fallback);
     result.solves += solves;
@@ -1461,15 +1482,14 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
     result.mesh.linear_iterations += linear_iterations;
     result.retries_used = attempt;
     result.contrast = contrast;
-    if (!fallback && attempt_fallback) {
+    if (attempt_fallback && !has_fallback()) {
       fallback = std::move(attempt_fallback);
+      fallback_counted = false;
       fallback->retries_used = attempt;
       fallback->contrast = contrast;
     }
   }
-  // a solve kept by its attempt is counted only now (`count_flipped_faces()`)
-  if (Impl::folded(result) && fallback) m.count_flipped_faces(*fallback, scale);
-  if (Impl::folded(result) && fallback && !Impl::folded(*fallback)) {
+  if (Impl::folded(result) && has_fallback()) {
     // fold-free, its extent as close as it got (bench/RESULTS.md: a region
     // grown on request pushes the rest of the model out)
     m.log("the extent correction folds: the last fold-free solve is the result");

@@ -49,6 +49,11 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// signed_volume() of tetrahedron `t` with its vertices at `x`
+double tet_volume(const std::vector<Vec3>& x, const std::array<std::size_t, 4>& t) {
+  return signed_volume(x[t[0]], x[t[1]], x[t[2]], x[t[3]]);
+}
+
 using internal::affine_part;
 using internal::linear_part;
 using internal::Tet_gradients;
@@ -329,19 +334,17 @@ struct Resizing_solver::Impl {
       x[s.fixed_vertices[f]][c] = fixed(Eigen::Index(f));
   }
 
-  /// `result`'s smallest det J and its count of inverted tetrahedra; a det
-  /// that is not a number counts as inverted (a NaN solve was returned as
-  /// fold-free with `d <= 0`)
-  // `deformation_determinants()`'s smallest (as std::min_element picks it)
-  // and how many are not positive, on the rest volumes kept: every solve
-  // measures them (0.4 -> 0.2 ms on armadillo Loop 1's 48k tets)
+  /// `result`'s smallest det J (the one std::min_element picks among
+  /// `deformation_determinants()`) and its count of inverted tetrahedra; a
+  /// det that is not a number counts as inverted (a NaN solve was returned
+  /// as fold-free with `d <= 0`). On the rest volumes kept, in one loop:
+  /// every solve measures them (0.4 ms a solve on armadillo Loop 1's 48k
+  /// tets with the volumes made again, bench/RESULTS.md)
   void measure_folds(Solve_result& result) const {
-    const std::vector<Vec3>& x = result.positions;
     result.min_det_J = 0;
     result.inverted_tets = 0;
     for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
-      const auto& q = mesh.tets[t];
-      const double d = signed_volume(x[q[0]], x[q[1]], x[q[2]], x[q[3]]) / rest_volume[t];
+      const double d = tet_volume(result.positions, mesh.tets[t]) / rest_volume[t];
       if (t == 0 || d < result.min_det_J) result.min_det_J = d;
       if (!(d > 0)) ++result.inverted_tets;
     }
@@ -438,8 +441,7 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
   rest_volume.reserve(mesh.tets.size());
   for (const auto& t : mesh.tets) {
     gradients.push_back(tet_gradients(mesh, t));
-    const auto& p = mesh.points;
-    rest_volume.push_back(signed_volume(p[t[0]], p[t[1]], p[t[2]], p[t[3]]));
+    rest_volume.push_back(tet_volume(mesh.points, t));
   }
   std::vector<double> tet_weight(mesh.tets.size());
   for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
@@ -1025,13 +1027,8 @@ Resizing_solver::Box_scale_response Resizing_solver::box_scale_response() const 
 std::vector<double> deformation_determinants(const Protective_mesh& mesh,
                                              const std::vector<Vec3>& positions) {
   std::vector<double> dets(mesh.tets.size());
-  for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
-    const auto& q = mesh.tets[t];
-    const double rest = signed_volume(mesh.points[q[0]], mesh.points[q[1]], mesh.points[q[2]],
-                                      mesh.points[q[3]]);
-    dets[t] = signed_volume(positions[q[0]], positions[q[1]], positions[q[2]], positions[q[3]]) /
-              rest;
-  }
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    dets[t] = tet_volume(positions, mesh.tets[t]) / tet_volume(mesh.points, mesh.tets[t]);
   return dets;
 }
 

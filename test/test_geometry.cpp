@@ -282,11 +282,11 @@ TEST(Quality, AFlippedFaceCounterCountsTheTurnedFacesOfEveryDeformation) {
   EXPECT_EQ(CAR::Flipped_face_counter(reference, none).count(reference), 0u);
 }
 
-// A counter of the rest counts against the naive scaling of any target as
+// A counter of the rest counts against the naive scaling of a target as
 // one made of that scaling does: the scaled normals are the rest normals
 // times the scale's cofactor. A mirror (a scale of -1) and strong
 // stretches tell a wrong cofactor apart.
-TEST(Quality, ACounterOfTheRestCountsAgainstEveryNaiveScaling) {
+TEST(Quality, ACounterOfTheRestCountsAsOneOfTheNaiveScaling) {
   const CAR::Polygon_soup sphere = CAR::make_icosphere({0, 0, 0}, 1, 2);
   const auto triangles = CAR::triangulate_polygons(sphere).triangles;
   const CAR::Flipped_face_counter rest(sphere.points, triangles);

@@ -1059,9 +1059,10 @@ TEST(Resizing, RealMultiComponentModelFromCgalData) {
   for (int a = 0; a < 3; ++a) EXPECT_LE(m.extent_error[a], 0.01) << "axis " << a;
 }
 
-// The faces of a solve that misses the extent are counted only if it ends
-// its attempt (model_resizer.cpp, count_flipped_faces()): here the one
-// solve allowed misses it, and its flipped faces still make it a failure.
+// The faces of the first solve that misses the extent are counted only if
+// it ends its attempt (model_resizer.cpp, count_flipped_faces()): here the
+// one solve allowed cannot meet it, and its flipped faces still make it a
+// failure.
 TEST(Resizing, ASolveThatMissesTheExtentAndEndsItsAttemptIsCheckedForFlippedFaces) {
   const CAR::Scene scene = CAR::make_barbell();
   std::vector<double> importance(scene.soup.points.size(), 0.0);
@@ -1072,6 +1073,7 @@ TEST(Resizing, ASolveThatMissesTheExtentAndEndsItsAttemptIsCheckedForFlippedFace
   options.contrast = 1e6;
   options.retries = 0;
   options.extent_iterations = 1;
+  options.extent_tolerance = 1e-15;  // missed, whatever the solve
   const CAR::Vec3 scale{0.3, 3, 1};
   const CAR::Model_resizer resizer(scene.soup.points, triangles, importance, options);
   try {
