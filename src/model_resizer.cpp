@@ -779,16 +779,31 @@ struct Model_resizer::Impl {
   void count_flipped_faces(Resizing_result& r, const Vec3& scale) const {
     if (r.mesh.inverted_tets == 0) r.flipped_faces = fold_check->count(r.points, scale);
   }
+  // a solve kept to fall back on (no tetrahedron inverted), and whether its
+  // faces are counted yet: it is fold-free once they are
+  struct Kept_solve {
+    Resizing_result result;
+    bool counted = false;
+  };
+  /// whether `kept` holds a fold-free solve, its faces counted first if they
+  /// are not yet; a solve with flipped faces is dropped
+  bool keep_if_fold_free(std::optional<Kept_solve>& kept, const Vec3& scale) const {
+    if (kept && !kept->counted) {
+      count_flipped_faces(kept->result, scale);
+      kept->counted = true;
+      if (folded(kept->result)) kept.reset();
+    }
+    return kept.has_value();
+  }
   // a folded result's folds: its faces are not checked while tetrahedra are inverted
   static std::string folds(const Resizing_result& r) {
     return r.mesh.inverted_tets > 0 ? std::to_string(r.mesh.inverted_tets) + " inverted tetrahedra"
                                     : std::to_string(r.flipped_faces) + " flipped faces";
   }
   /// `last_valid`: the last solve before the result that missed the extent
-  /// fold-free, if any; its faces are not counted if it is the first of
-  /// the loop that keeps it (`count_flipped_faces()`)
+  /// with no tetrahedron inverted, if any; fold-free if `counted`
   Resizing_result solve_to_extent(const Attempt_solver& attempt, const Target& target,
-                                  std::optional<Resizing_result>& last_valid) const;
+                                  std::optional<Kept_solve>& last_valid) const;
   /// the solver of `attempt` (0: the first), with its kept factorisation
   std::unique_ptr<Attempt_solver> make_solver(const Solver_options& s, double contrast,
                                               int attempt) const {
@@ -1298,9 +1313,9 @@ std::vector<Vec3> Model_resizer::carry(const std::vector<Vec3>& points,
 // pushes the rest of the model out, and squeezing the box back folded the
 // barbell's free space (its left sphere grown by 1.1); if every retry folds
 // too, that solve is the result, its extent met as closely as it could be.
-Resizing_result Model_resizer::Impl::solve_to_extent(
-    const Attempt_solver& attempt, const Target& target,
-    std::optional<Resizing_result>& last_valid) const {
+Resizing_result Model_resizer::Impl::solve_to_extent(const Attempt_solver& attempt,
+                                                     const Target& target,
+                                                     std::optional<Kept_solve>& last_valid) const {
   const Resizing_solver& solver = attempt.solver;
   const Vec3& scale = target.scale;
   const Axis_box& rest_extent = target.rest_extent;
@@ -1351,7 +1366,7 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
     r.points = embedding.interpolate(mesh, r.mesh.positions);
     keep_flat_axes(r.points);
     r.interpolate_seconds = seconds_since(t0);
-    r.flipped_faces = 0;  // counted if met, or when returned
+    r.flipped_faces = 0;  // until counted (count_flipped_faces())
     const Axis_box got = extent_box(r.points);
     std::array<bool, 3> missed{};
     double error = 0;  // relative, of the worst axis
@@ -1403,16 +1418,19 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
     last_error = std::numeric_limits<double>::infinity();
     worse = false;
   }
+  bool counted = false;  // whether r's faces are
   for (int it = 0; it < options.extent_iterations; ++it) {
     const bool converged =
         solve_at(box_scale, it > 0 && is_iterated ? Kind::rescale : Kind::full, next);
     // only the first solve here is left uncounted when it misses: a later
     // one with flipped faces ends the correction, the one before kept
     if (!converged && it > 0) count_flipped_faces(r, scale);
-    if (folded(r) && it > 0) break;           // `last_valid` is the last fold-free one
+    counted = converged || it > 0;
+    if (folded(r) && it > 0) break;
     if (!converged && worse && last_valid) {  // the solve before missed by less
+      if (!keep_if_fold_free(last_valid, scale)) break;  // it has flipped faces: r stays
       const int solves = r.solves;
-      r = std::move(*last_valid);
+      r = std::move(last_valid->result);
       last_valid.reset();
       r.solves = solves;
       r.mesh.solve_seconds = solve_seconds;
@@ -1421,9 +1439,9 @@ Resizing_result Model_resizer::Impl::solve_to_extent(
     }
     if (converged || folded(r) || !steering || it + 1 == options.extent_iterations) break;
     box_scale = next;
-    last_valid = std::move(r);  // its vectors are replaced by the next solve
+    last_valid = Kept_solve{std::move(r), counted};  // its vectors are replaced by the next solve
   }
-  if (!r.extent_met) count_flipped_faces(r, scale);
+  if (!counted) count_flipped_faces(r, scale);
   if (folded(r) && first_step_met) {
     // iterations that fold beyond repair are not taken: the attempt ends
     // at its first iterate (bunny00 Loop 1 at contrast 100 and 2 steps: 214
@@ -1441,25 +1459,15 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
   validate_scale(scale);
   const Impl& m = *m_impl;
   m.log("solve");
-  // a fold-free solve to fall back on, and whether its faces are counted:
-  // an attempt's kept solve may not be (`count_flipped_faces()`), and is
-  // counted once something depends on it
-  std::optional<Resizing_result> fallback;
-  bool fallback_counted = false;
-  auto has_fallback = [&] {
-    if (fallback && !fallback_counted) {
-      m.count_flipped_faces(*fallback, scale);
-      fallback_counted = true;
-      if (Impl::folded(*fallback)) fallback.reset();
-    }
-    return fallback.has_value();
-  };
+  // a solve to fall back on; an attempt's kept solve may not be counted
+  // yet, and is counted once something depends on it (keep_if_fold_free())
+  std::optional<Impl::Kept_solve> fallback;
   // made once for every attempt's solves (bench/RESULTS.md, "What a
   // target's solves share")
   const Impl::Target target = m.target(scale);
   Resizing_result result = m.solve_to_extent(*m.solver, target, fallback);
   result.contrast = m.options.contrast;
-  if (fallback) fallback->contrast = m.options.contrast;
+  if (fallback) fallback->result.contrast = m.options.contrast;
   for (int attempt = 1;
        (Impl::folded(result) || !result.extent_met) && attempt <= m.options.retries; ++attempt) {
     const double contrast = m.retry_contrast(attempt);
@@ -1471,32 +1479,29 @@ Resizing_result Model_resizer::resize(const Vec3& scale) const {
     const double seconds = result.mesh.solve_seconds;
     const std::size_t linear_iterations = result.mesh.linear_iterations;
     // fold-free, its extent missed: kept should the retries fold
-    if (!Impl::folded(result)) {
-      fallback = result;
-      fallback_counted = true;
-    }
-    std::optional<Resizing_result> attempt_fallback;
+    if (!Impl::folded(result)) fallback = Impl::Kept_solve{result, true};
+    std::optional<Impl::Kept_solve> attempt_fallback;
     result = m.solve_to_extent(m.retry_solver(attempt), target, attempt_fallback);
     result.solves += solves;
     result.mesh.solve_seconds += seconds;
     result.mesh.linear_iterations += linear_iterations;
     result.retries_used = attempt;
     result.contrast = contrast;
-    if (attempt_fallback && !has_fallback()) {
+    if (attempt_fallback && !m.keep_if_fold_free(fallback, scale)) {
       fallback = std::move(attempt_fallback);
-      fallback_counted = false;
-      fallback->retries_used = attempt;
-      fallback->contrast = contrast;
+      fallback->result.retries_used = attempt;
+      fallback->result.contrast = contrast;
     }
   }
-  if (Impl::folded(result) && has_fallback()) {
+  if (Impl::folded(result) && m.keep_if_fold_free(fallback, scale)) {
     // fold-free, its extent as close as it got (bench/RESULTS.md: a region
     // grown on request pushes the rest of the model out)
     m.log("the extent correction folds: the last fold-free solve is the result");
-    fallback->solves = result.solves;
-    fallback->mesh.solve_seconds = result.mesh.solve_seconds;
-    fallback->mesh.linear_iterations = result.mesh.linear_iterations;
-    return *fallback;
+    Resizing_result& kept = fallback->result;
+    kept.solves = result.solves;
+    kept.mesh.solve_seconds = result.mesh.solve_seconds;
+    kept.mesh.linear_iterations = result.mesh.linear_iterations;
+    return std::move(kept);
   }
   if (Impl::folded(result))
     throw Resizing_failure("no fold-free result: " + Impl::folds(result) + " after " +

@@ -78,10 +78,9 @@ std::size_t flipped_faces(const std::vector<Vec3>& reference, const std::vector<
   return Flipped_face_counter(reference, triangles).count(after);
 }
 
-// Sequential: a re-solve's checks read the points the interpolation has
-// just written on both cores, and took longer in parallel (bunny00 Loop 1:
-// 57 -> 64 ms a re-solve, bench/RESULTS.md); the normals are made once per
-// model
+// Sequential: in a re-solve the count took longer on both cores (bunny00
+// Loop 1: 57 -> 64 ms a re-solve; armadillo Loop 1: 20.7 -> 21.7 ms;
+// bench/RESULTS.md); the normals are made once per model
 Flipped_face_counter::Flipped_face_counter(
     const std::vector<Vec3>& reference, const std::vector<std::array<std::size_t, 3>>& triangles)
     : m_triangles(&triangles), m_reference_normals(triangles.size()) {
