@@ -80,7 +80,7 @@ std::size_t flipped_faces(const std::vector<Vec3>& reference, const std::vector<
 
 // Sequential: in a re-solve the count took longer on both cores (bunny00
 // Loop 1: 57 -> 64 ms a re-solve; armadillo Loop 1: 20.7 -> 21.7 ms;
-// bench/RESULTS.md); the normals are made once per model
+// bench/RESULTS.md); a resizer makes the normals once per system
 Flipped_face_counter::Flipped_face_counter(
     const std::vector<Vec3>& reference, const std::vector<std::array<std::size_t, 3>>& triangles)
     : m_triangles(&triangles), m_reference_normals(triangles.size()) {
