@@ -49,7 +49,7 @@ namespace {
 std::array<double, 4> barycentric(const Protective_mesh& mesh, std::size_t t, const Vec3& p) {
   const auto& v = mesh.tets[t];
   const auto& P = mesh.points;
-  const double volume = signed_volume(P[v[0]], P[v[1]], P[v[2]], P[v[3]]);
+  const double volume = signed_volume(P, v);
   return {signed_volume(p, P[v[1]], P[v[2]], P[v[3]]) / volume,
           signed_volume(P[v[0]], p, P[v[2]], P[v[3]]) / volume,
           signed_volume(P[v[0]], P[v[1]], p, P[v[3]]) / volume,

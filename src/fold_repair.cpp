@@ -56,11 +56,8 @@ struct Mesh_volumes {
   explicit Mesh_volumes(const Protective_mesh& m)
       : mesh(m), incident(internal::vertex_tetrahedra(m.tets, m.points.size())),
         rest_volume(m.tets.size()) {
-    for (std::size_t t = 0; t < m.tets.size(); ++t) {
-      const auto& q = m.tets[t];
-      rest_volume[t] =
-          signed_volume(m.points[q[0]], m.points[q[1]], m.points[q[2]], m.points[q[3]]);
-    }
+    for (std::size_t t = 0; t < m.tets.size(); ++t)
+      rest_volume[t] = signed_volume(m.points, m.tets[t]);
     for (int a = 0; a < 3; ++a) {
       for (std::size_t v = 0; v < m.points.size(); ++v) {
         if (m.on_min_face(v, a)) on_min[a].push_back(v);
@@ -211,11 +208,7 @@ class Repair {
     return {r.around.data() + r.first[v], r.around.data() + r.first[v + 1]};
   }
 
-  double volume(std::size_t t) const {
-    const auto& q = m_mesh.tets[t];
-    return signed_volume(m_x[q[0]], m_x[q[1]], m_x[q[2]], m_x[q[3]]);
-  }
-  double det(std::size_t t) const { return volume(t) / m_rest_volume[t]; }
+  double det(std::size_t t) const { return signed_volume(m_x, m_mesh.tets[t]) / m_rest_volume[t]; }
 
   void add_vertices_of(std::size_t t) {
     for (std::size_t v : m_mesh.tets[t])

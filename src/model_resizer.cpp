@@ -900,8 +900,7 @@ void Model_resizer::Impl::adopt(Prepared_space prepared) {
         unfit("the box-face flags");
   }
   for (const auto& t : pm.tets)
-    if (!(signed_volume(pm.points[t[0]], pm.points[t[1]], pm.points[t[2]], pm.points[t[3]]) > 0))
-      unfit("a tetrahedron that is not positively oriented");
+    if (!(signed_volume(pm.points, t) > 0)) unfit("a tetrahedron that is not positively oriented");
   const std::size_t samples = draw_samples().points.size();
   const Embedding& e = prepared.samples;
   if (e.tet.size() != samples || e.weights.size() != samples) unfit("the number of samples");

@@ -303,19 +303,14 @@ Protective_mesh make_protective_mesh(const Axis_box& box, double model_diagonal,
                                  }),
                   mesh.tets.end());
   for (auto& t : mesh.tets)
-    if (signed_volume(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]],
-                      mesh.points[t[3]]) < 0)
-      std::swap(t[2], t[3]);
+    if (signed_volume(mesh.points, t) < 0) std::swap(t[2], t[3]);
   for (int a = 0; a < 3; ++a)
     if (options.mirror_axes[a]) mesh = mirrored(mesh, a, part.max[a]);
   mesh.box = box;
   snap_to_box_faces(mesh, box);  // the reflected min faces, within rounding of the max ones
 
   double volume = 0;
-  for (const auto& t : mesh.tets) {
-    const auto& P = mesh.points;
-    volume += signed_volume(P[t[0]], P[t[1]], P[t[2]], P[t[3]]);
-  }
+  for (const auto& t : mesh.tets) volume += signed_volume(mesh.points, t);
   mesh.min_dihedral_deg = min_dihedral_angle_deg(mesh);
   const double box_volume = box.extent(0) * box.extent(1) * box.extent(2);
   if (mesh.tets.empty() || std::abs(volume - box_volume) > 1e-8 * box_volume) {

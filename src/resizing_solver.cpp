@@ -49,11 +49,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// signed_volume() of tetrahedron `t` with its vertices at `x`
-double tet_volume(const std::vector<Vec3>& x, const std::array<std::size_t, 4>& t) {
-  return signed_volume(x[t[0]], x[t[1]], x[t[2]], x[t[3]]);
-}
-
 using internal::affine_part;
 using internal::linear_part;
 using internal::Tet_gradients;
@@ -344,7 +339,7 @@ struct Resizing_solver::Impl {
     result.min_det_J = 0;
     result.inverted_tets = 0;
     for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
-      const double d = tet_volume(result.positions, mesh.tets[t]) / rest_volume[t];
+      const double d = signed_volume(result.positions, mesh.tets[t]) / rest_volume[t];
       if (t == 0 || d < result.min_det_J) result.min_det_J = d;
       if (!(d > 0)) ++result.inverted_tets;
     }
@@ -441,7 +436,7 @@ void Resizing_solver::Impl::build(const std::vector<double>& importance, double 
   rest_volume.reserve(mesh.tets.size());
   for (const auto& t : mesh.tets) {
     gradients.push_back(tet_gradients(mesh, t));
-    rest_volume.push_back(tet_volume(mesh.points, t));
+    rest_volume.push_back(signed_volume(mesh.points, t));
   }
   std::vector<double> tet_weight(mesh.tets.size());
   for (std::size_t t = 0; t < mesh.tets.size(); ++t) {
@@ -1028,7 +1023,7 @@ std::vector<double> deformation_determinants(const Protective_mesh& mesh,
                                              const std::vector<Vec3>& positions) {
   std::vector<double> dets(mesh.tets.size());
   for (std::size_t t = 0; t < mesh.tets.size(); ++t)
-    dets[t] = tet_volume(positions, mesh.tets[t]) / tet_volume(mesh.points, mesh.tets[t]);
+    dets[t] = signed_volume(positions, mesh.tets[t]) / signed_volume(mesh.points, mesh.tets[t]);
   return dets;
 }
 

@@ -81,6 +81,13 @@ Protective_mesh make_protective_mesh(const Axis_box& box, double model_diagonal,
 double signed_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
 /// \ingroup PkgContentAwareResizing3Ref
+/// signed volume of tetrahedron `tet`, its vertices at `points`
+inline double signed_volume(const std::vector<Vec3>& points,
+                            const std::array<std::size_t, 4>& tet) {
+  return signed_volume(points[tet[0]], points[tet[1]], points[tet[2]], points[tet[3]]);
+}
+
+/// \ingroup PkgContentAwareResizing3Ref
 /// smallest dihedral angle of a tetrahedron, in degrees
 double min_dihedral_angle_deg(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
